@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "contact/profile.h"
 #include "contact/standard_profiles.h"
 #include "contact/wheel_rail_contact.h"
 #include "io/contact_case_file.h"
@@ -115,5 +116,26 @@ void BM_En15302NineConicityCases(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_En15302NineConicityCases)->Unit(benchmark::kMillisecond);
+
+/* Reading a profile of n points (validation: duplicates, order, loops; spline build): near
+   linear in n (the loop test sweeps segments sorted by y instead of testing all pairs; a
+   100 000-point file took 28 s before, quadratic). */
+void BM_ProfileValidateAndBuild(benchmark::State& state) {
+  const auto n = static_cast<size_t>(state.range(0));
+  ProfilePoints points;
+  points.kind = ProfileKind::kWheel;
+  for (size_t i = 0; i < n; ++i) {
+    const double y = -0.07 + 0.13 * static_cast<double>(i) / static_cast<double>(n - 1);
+    points.y.push_back(y);
+    points.z.push_back(-y * y);
+  }
+  for (auto _ : state) {
+    ferro::Diagnostics d;
+    benchmark::DoNotOptimize(ValidateProfilePoints(points, &d));
+    benchmark::DoNotOptimize(Profile::Build(points));
+  }
+  state.SetComplexityN(static_cast<int64_t>(n));
+}
+BENCHMARK(BM_ProfileValidateAndBuild)->RangeMultiplier(4)->Range(1 << 10, 1 << 16)->Complexity()->Unit(benchmark::kMillisecond);
 
 BENCHMARK_MAIN();

@@ -10,6 +10,7 @@
 
 #include "common/diagnostics.h"
 #include "io/analyses.h"
+#include "io/plot_scripts.h"
 #include "io/track_model_file.h"
 #include "track/track_model.h"
 #include "track/track_spec.h"
@@ -35,9 +36,6 @@ using LoadedTrack = io::LoadedTrack;
 /// Reads and validates a track model file; every input problem becomes one InputError.
 LoadedTrack LoadTrack(const std::string& path, const std::vector<std::string>& sets);
 
-
-/// Where the plotting scripts are: $FERRO_SCRIPTS_DIR, else scripts/ of the source tree.
-std::string ScriptsDir();
 
 /// check, track-static, export-ccx (track_commands.cpp).
 void AddTrackCommands(CLI::App& app, std::vector<Command>* commands);

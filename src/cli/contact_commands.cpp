@@ -1,7 +1,6 @@
 // The wheel–rail contact commands of `ferro`: contact, conicity.
 
 #include <algorithm>
-#include <cstdlib>
 #include <fstream>
 #include <filesystem>
 #include <iostream>
@@ -44,11 +43,7 @@ std::unique_ptr<const ferro::io::LoadedContactCase> Load(const ContactOptions& o
 }
 
 void Plot(const std::string& mode, const std::string& out_dir) {
-  const std::string cmd =
-      fmt::format("/usr/bin/python3 '{}/plot_contact.py' {} '{}'", ferro::cli::ScriptsDir(), mode, out_dir);
-  if (std::system(cmd.c_str()) != 0)
-    std::cerr << "warning: the plots were not made (is python3-matplotlib installed? run scripts/setup.sh); the CSV "
-                 "results are complete\n";
+  ferro::io::RunPlotScript({"plot_contact.py", {mode, out_dir}, "the CSV results are complete"});
 }
 
 /* A wheel off its rail comes from the input (a sweep range beyond the profiles): exit code 2. */

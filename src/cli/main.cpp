@@ -2,7 +2,6 @@
 // their own file (track_commands.cpp, ...), the work is done by io/ and the libraries.
 // Exit codes: 0 ok, 1 runtime or numerical failure, 2 invalid input or usage (docs/style.md §5).
 
-#include <cstdlib>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -11,15 +10,6 @@
 
 #include "cli/commands.h"
 #include "common/error.h"
-
-namespace ferro::cli {
-
-std::string ScriptsDir() {
-  if (const char* env = std::getenv("FERRO_SCRIPTS_DIR")) return env;
-  return std::string(FERRO_SOURCE_DIR) + "/scripts";
-}
-
-}  // namespace ferro::cli
 
 int main(int argc, char** argv) {
   using namespace ferro::cli;

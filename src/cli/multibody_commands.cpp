@@ -1,7 +1,6 @@
 // The multibody-vehicle commands of `ferro`: mbs.
 
 #include <chrono>
-#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -81,10 +80,7 @@ int RunMbs(const MbsOptions& o) {
   std::cout << fmt::format("done: {} samples, {} right-hand-side evaluations, {:.3f} s wall\n", run.samples,
                            run.rhs_evaluations, run.wall_seconds);
   if (!o.no_plots) {
-    const std::string cmd = fmt::format("/usr/bin/python3 '{}/plot_mbs.py' '{}'", ferro::cli::ScriptsDir(), o.out_dir);
-    if (std::system(cmd.c_str()) != 0)
-      std::cerr << "warning: the plots were not made (is python3-matplotlib installed? run scripts/setup.sh); "
-                   "the CSV, JSON and VTK results are complete\n";
+    ferro::io::RunPlotScript({"plot_mbs.py", {o.out_dir}, "the CSV, JSON and VTK results are complete"});
   }
   std::cout << fmt::format("results: {}/bodies.csv, forces.csv, joints.csv, energy.csv, summary.json{}{}\n", o.out_dir,
                            spec->vtk_every > 0 ? ", mbs.pvd + vtk/" : "", o.no_plots ? "" : ", *.png");

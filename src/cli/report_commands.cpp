@@ -1,6 +1,5 @@
 // The report command of `ferro`: report. Makes the plots of a run folder (scripts/plot_run.py)
 // and writes its self-contained HTML page (io/run_report.h).
-#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -22,10 +21,7 @@ struct ReportOptions {
 
 int RunReport(const ReportOptions& o) {
   if (!o.no_plots) {
-    const std::string cmd = fmt::format("/usr/bin/python3 '{}/plot_run.py' '{}'", ferro::cli::ScriptsDir(), o.dir);
-    if (std::system(cmd.c_str()) != 0)
-      std::cerr << "warning: the plots were not made (is python3-matplotlib installed? run scripts/setup.sh); the "
-                   "report has the tables without them\n";
+    ferro::io::RunPlotScript({"plot_run.py", {o.dir}, "the report has the tables without them"});
   }
   const ferro::io::RunReportInfo info = ferro::io::WriteRunReport(o.dir);
   std::cout << fmt::format("report: {} ({} track model(s), {} plot(s), {} failed check(s))\n", info.path, info.tracks,

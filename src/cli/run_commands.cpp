@@ -1,7 +1,6 @@
 // The vehicle–track commands of `ferro`: run, critical-speed, stability-diagram, track-server.
 
 #include <cmath>
-#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -112,11 +111,11 @@ void PrintSummary(const std::string& label, const std::string& summary_json) {
                            Num(j, "wall_seconds"), Num(j, "real_time_factor"),
                            Num(j, "track_iterations_per_step"));
   if (j.contains("failure")) std::cout << "  failure: " << j["failure"].get<std::string>() << "\n";
+  // A value the run did not reach (no oscillation found, no sample after the skip time): "n/a", not "nan".
+  const auto fixed = [](double v, int digits) {
+    return std::isfinite(v) ? fmt::format("{:.{}f}", v, digits) : std::string("n/a");
+  };
   for (const auto& [name, m] : j["wheelsets"].items()) {
-    // No frequency (no oscillation found): "n/a", not "nan".
-    const auto fixed = [](double v, int digits) {
-      return std::isfinite(v) ? fmt::format("{:.{}f}", v, digits) : std::string("n/a");
-    };
     std::cout << fmt::format("  {:<28} hunting {:<18} {}  f {} Hz  λ {} m  amplitude {:.3f} → {:.3f} mm\n",
                              name, m["verdict"].get<std::string>(), VerdictRate(m), fixed(Num(m, "frequency_hz"), 2),
                              fixed(Num(m, "wavelength_m"), 1), 1e3 * Num(m, "amplitude_start_m"),
@@ -132,11 +131,12 @@ void PrintSummary(const std::string& label, const std::string& summary_json) {
   const auto check = [&](const char* key) { return checks.contains(key) ? checks[key] : nlohmann::json::object(); };
   const nlohmann::json yq = check("Y_over_Q_Nadal"), dq = check("wheel_unloading"),
                        sy = check("track_shift_force_Prudhomme");
-  std::cout << fmt::format("  max Y/Q {:.3f}{} (Nadal limit 0.8: {}), max |ΣY| {:.1f} kN{} "
-                           "(limit 10 kN + P/3 = {:.1f} kN: {}), max ΔQ/Q unloading {:.3f}{} (limit 0.6: {})\n",
-                           Num(j, "max_Y_over_Q"), Where(yq, "wheel"), PassText(yq), 1e-3 * Num(sy, "max_N"),
-                           Where(sy, "axle"), 1e-3 * Num(sy, "limit_N"), PassText(sy),
-                           Num(j, "max_wheel_unloading_dQ_over_Q"), Where(dq, "wheel"), PassText(dq));
+  std::cout << fmt::format("  max Y/Q {}{} (Nadal limit 0.8: {}), max |ΣY| {} kN{} "
+                           "(limit 10 kN + P/3 = {} kN: {}), max ΔQ/Q unloading {}{} (limit 0.6: {})\n",
+                           fixed(Num(j, "max_Y_over_Q"), 3), Where(yq, "wheel"), PassText(yq),
+                           fixed(1e-3 * Num(sy, "max_N"), 1), Where(sy, "axle"), fixed(1e-3 * Num(sy, "limit_N"), 1),
+                           PassText(sy), fixed(Num(j, "max_wheel_unloading_dQ_over_Q"), 3), Where(dq, "wheel"),
+                           PassText(dq));
   std::cout << fmt::format("  carbody |a_y| {:.3f} m/s², |a_z| {:.3f} m/s²\n",
                            Num(j, "max_abs_carbody_lateral_acceleration"),
                            Num(j, "max_abs_carbody_vertical_acceleration"));
@@ -190,10 +190,7 @@ int RunRun(const RunOptions& o) {
     return ferro::InterruptExitCode(signal);
   }
   if (!o.no_plots) {
-    const std::string cmd = fmt::format("/usr/bin/python3 '{}/plot_run.py' '{}'", ferro::cli::ScriptsDir(), o.out_dir);
-    if (std::system(cmd.c_str()) != 0)
-      std::cerr << "warning: the plots were not made (is python3-matplotlib installed? run scripts/setup.sh); the "
-                   "CSV, JSON and VTK results are complete\n";
+    ferro::io::RunPlotScript({"plot_run.py", {o.out_dir}, "the CSV, JSON and VTK results are complete"});
   }
   std::cout << fmt::format("results: {}/{{flexible,rigid}}/ wheelsets.csv, wheels.csv, axles.csv, carbody.csv, "
                            "rails.csv, floor_*.csv, en14363_*.csv, comfort/, summary.json, vehicle/{}; one HTML "
@@ -221,8 +218,7 @@ int RunTrackServer(const RunOptions& o) {
 /* The plot of a speed sweep's folder (critical-speed, stability-diagram) by its script; a
    missing plot is a warning, the CSV and JSON are complete. */
 void PlotSweep(const char* script, const std::string& out_dir) {
-  const std::string cmd = fmt::format("/usr/bin/python3 '{}/{}' '{}'", ferro::cli::ScriptsDir(), script, out_dir);
-  if (std::system(cmd.c_str()) != 0) std::cerr << "warning: the plot was not made\n";
+  ferro::io::RunPlotScript({script, {out_dir}, "the CSV and JSON results are complete"});
 }
 
 /* The critical-speed search (cosim/critical_speed.h) on each track model, with a result folder

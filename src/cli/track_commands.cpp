@@ -1,6 +1,5 @@
 // The flexible-track commands of `ferro`, and `check` for every model file: check, track-static, export-ccx.
 
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -128,11 +127,7 @@ int RunTrackStatic(const std::string& model_path, const std::string& out_dir, co
                              p.rail == ferro::track::RailSide::kLeft ? "left" : "right", p.s, d[0], d[1], d[2]);
   }
   if (plots) {
-    const std::string cmd = fmt::format("/usr/bin/python3 '{}/plot_track_static.py' '{}'", ferro::cli::ScriptsDir(), out_dir);
-    if (std::system(cmd.c_str()) != 0) {
-      std::cerr << "warning: the plots were not made (is python3-matplotlib installed? run scripts/setup.sh); "
-                   "the CSV, JSON and VTK results are complete\n";
-    }
+    ferro::io::RunPlotScript({"plot_track_static.py", {out_dir}, "the CSV, JSON and VTK results are complete"});
   }
   std::cout << fmt::format("results: {}/summary.json, nodes.csv, track_undeformed.vtk, track_deformed.vtk{}\n",
                            out_dir, plots ? ", *.png" : "");

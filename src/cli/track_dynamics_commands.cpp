@@ -4,7 +4,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -57,10 +56,7 @@ void PrepareOut(const std::string& dir, const Loaded& loaded) {
 
 void Plot(bool plots, const std::string& script, const std::string& dir) {
   if (!plots) return;
-  const std::string cmd = fmt::format("/usr/bin/python3 '{}/{}' '{}'", ferro::cli::ScriptsDir(), script, dir);
-  if (std::system(cmd.c_str()) != 0)
-    std::cerr << "warning: the plots were not made (is python3-matplotlib installed? run scripts/setup.sh); "
-                 "the CSV and VTK results are complete\n";
+  ferro::io::RunPlotScript({script, {dir}, "the CSV and VTK results are complete"});
 }
 
 /* A one-line progress bar with the time remaining, on stderr. */

@@ -6,7 +6,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -302,13 +301,8 @@ int RunTrackGeometry(const GeometryOptions& o) {
                                c["sigma_D2_mm"]["spectral"].get<double>());
   bool plots = !o.no_plots;
   if (plots) {
-    const std::string cmd =
-        fmt::format("/usr/bin/python3 '{}/plot_track_geometry.py' '{}'", ferro::cli::ScriptsDir(), o.out_dir);
-    if (std::system(cmd.c_str()) != 0) {
-      std::cerr << "warning: the plots were not made (is python3-matplotlib installed? run scripts/setup.sh); "
-                   "the CSV, JSON and VTK results are complete\n";
-      plots = false;
-    }
+    plots = ferro::io::RunPlotScript(
+        {"plot_track_geometry.py", {o.out_dir}, "the CSV, JSON and VTK results are complete"});
   }
   std::cout << fmt::format("results: {}/geometry.csv, psd.csv, track_mesh.vtk, summary.json{}\n", o.out_dir,
                            plots ? ", geometry.png, irregularities.png, psd.png" : "");

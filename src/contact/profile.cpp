@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numeric>
 
 #include <fmt/format.h>
 
@@ -100,21 +101,40 @@ bool ValidateProfilePoints(const ProfilePoints& p, Diagnostics* diagnostics) {
     }
   }
   if (diagnostics->error_count() > errors_before) return false;
-  // Loops: any two non-adjacent segments crossing.
-  for (size_t i = 0; i + 1 < n; ++i) {
-    const double ylo = std::min(p.y[i], p.y[i + 1]), yhi = std::max(p.y[i], p.y[i + 1]);
-    const double zlo = std::min(p.z[i], p.z[i + 1]), zhi = std::max(p.z[i], p.z[i + 1]);
-    for (size_t j = i + 2; j + 1 < n; ++j) {
-      if (std::max(p.y[j], p.y[j + 1]) < ylo || std::min(p.y[j], p.y[j + 1]) > yhi) continue;
-      if (std::max(p.z[j], p.z[j + 1]) < zlo || std::min(p.z[j], p.z[j + 1]) > zhi) continue;
-      if (SegmentsCross(p.y[i], p.z[i], p.y[i + 1], p.z[i + 1], p.y[j], p.z[j], p.y[j + 1], p.z[j + 1])) {
-        diagnostics->Error(At(p, j), what,
-                           fmt::format("the profile crosses itself (a loop): segment {}–{} crosses segment {}–{} near "
-                                       "y = {}, z = {}; expected a simple curve",
-                                       i + 1, i + 2, j + 1, j + 2, Mm(p.y[j]), Mm(p.z[j])));
-        return false;
+  // Loops: any two non-adjacent segments crossing. A sweep over the segments sorted by their
+  // lowest y: each is tested against those whose y-range overlaps its own, a handful on a profile
+  // sorted in y (overhang ≤ kMaxOverhang), so the test is O(n log n) instead of all pairs. The
+  // crossing reported is the first in the file's order (smallest i, then j), as before.
+  const size_t n_seg = n - 1;
+  std::vector<size_t> order(n_seg);
+  std::iota(order.begin(), order.end(), size_t{0});
+  const auto ylo = [&](size_t k) { return std::min(p.y[k], p.y[k + 1]); };
+  const auto yhi = [&](size_t k) { return std::max(p.y[k], p.y[k + 1]); };
+  std::sort(order.begin(), order.end(), [&](size_t a, size_t b) { return ylo(a) < ylo(b); });
+  size_t first_i = n_seg, first_j = n_seg;
+  for (size_t a = 0; a < n_seg; ++a) {
+    const size_t sa = order[a];
+    const double hi = yhi(sa);
+    const double zlo = std::min(p.z[sa], p.z[sa + 1]), zhi = std::max(p.z[sa], p.z[sa + 1]);
+    for (size_t b = a + 1; b < n_seg && ylo(order[b]) <= hi; ++b) {
+      const size_t sb = order[b];
+      const size_t i = std::min(sa, sb), j = std::max(sa, sb);
+      if (j < i + 2) continue;  // adjacent segments share a point
+      if (std::max(p.z[sb], p.z[sb + 1]) < zlo || std::min(p.z[sb], p.z[sb + 1]) > zhi) continue;
+      if (!SegmentsCross(p.y[i], p.z[i], p.y[i + 1], p.z[i + 1], p.y[j], p.z[j], p.y[j + 1], p.z[j + 1])) continue;
+      if (i < first_i || (i == first_i && j < first_j)) {
+        first_i = i;
+        first_j = j;
       }
     }
+  }
+  if (first_i < n_seg) {
+    const size_t i = first_i, j = first_j;
+    diagnostics->Error(At(p, j), what,
+                       fmt::format("the profile crosses itself (a loop): segment {}–{} crosses segment {}–{} near "
+                                   "y = {}, z = {}; expected a simple curve",
+                                   i + 1, i + 2, j + 1, j + 2, Mm(p.y[j]), Mm(p.z[j])));
+    return false;
   }
   return true;
 }
@@ -133,11 +153,15 @@ Profile Profile::Build(const ProfilePoints& points, const ProfileOptions& option
     // Gaussian kernel in chord length; the end points are kept (the kernel is renormalised).
     const double sigma = options.smoothing_length;
     std::vector<double> ys(n), zs(n);
+    // s increases: the points within 4σ of point i form one window [first, …), which moves
+    // forward with i (the same terms in the same order as a scan of all points).
+    size_t first = 0;
     for (size_t i = 0; i < n; ++i) {
       double w_sum = 0.0, y_sum = 0.0, z_sum = 0.0;
-      for (size_t j = 0; j < n; ++j) {
+      while (first < n && (s[first] - s[i]) / sigma < -4.0) ++first;
+      for (size_t j = first; j < n; ++j) {
         const double u = (s[j] - s[i]) / sigma;
-        if (std::abs(u) > 4.0) continue;
+        if (u > 4.0) break;
         const double w = std::exp(-0.5 * u * u);
         w_sum += w;
         y_sum += w * y[j];

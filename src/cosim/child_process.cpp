@@ -11,6 +11,9 @@
 #include <cerrno>
 #include <chrono>
 #include <cstring>
+#include <filesystem>
+#include <string>
+#include <vector>
 #include <thread>
 #include <utility>
 
@@ -28,9 +31,12 @@ std::string ChildExit::Describe() const {
   return "still running";
 }
 
-ChildProcess ChildProcess::Spawn(const std::string& program, const std::vector<std::string>& args,
-                                 const ChildOutput& output) {
-  // 1. argv: program, args..., nullptr (posix_spawn does not write through these pointers).
+ChildProcess ChildProcess::Spawn(const std::string& program_as_given, const std::vector<std::string>& args,
+                                 const ChildOptions& output) {
+  // 1. argv: program, args..., nullptr (posix_spawn does not write through these pointers). A
+  //    relative path is made absolute: the child may start in another folder.
+  const bool search = program_as_given.find('/') == std::string::npos;
+  const std::string program = search ? program_as_given : std::filesystem::absolute(program_as_given).string();
   std::vector<char*> argv;
   argv.reserve(args.size() + 2);
   argv.push_back(const_cast<char*>(program.c_str()));
@@ -48,21 +54,41 @@ ChildProcess ChildProcess::Spawn(const std::string& program, const std::vector<s
   if (!output.log_file.empty()) {
     log_fd = ::open(output.log_file.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
     if (log_fd < 0)
-      throw Error(fmt::format("cannot start '{}': cannot open its log file '{}': {}", program,
+      throw Error(fmt::format("cannot start '{}': cannot open its log file '{}': {}", program_as_given,
                               output.log_file, std::strerror(errno)));
     posix_spawn_file_actions_adddup2(&actions, log_fd, STDOUT_FILENO);
     posix_spawn_file_actions_adddup2(&actions, log_fd, STDERR_FILENO);
   }
 
-  // 3. Start it. glibc's posix_spawn reports exec failures (ENOENT, EACCES) as its return value.
+  if (!output.working_directory.empty())
+    posix_spawn_file_actions_addchdir_np(&actions, output.working_directory.c_str());
+
+  // 3. The environment: the parent's, with the entries given replacing those of the same name.
+  std::vector<std::string> env_strings;
+  for (char** e = environ; *e != nullptr; ++e) {
+    const std::string entry(*e);
+    const std::string name = entry.substr(0, entry.find('='));
+    const bool replaced = std::any_of(output.environment.begin(), output.environment.end(),
+                                      [&](const std::string& x) { return x.substr(0, x.find('=')) == name; });
+    if (!replaced) env_strings.push_back(entry);
+  }
+  env_strings.insert(env_strings.end(), output.environment.begin(), output.environment.end());
+  std::vector<char*> envp;
+  envp.reserve(env_strings.size() + 1);
+  for (std::string& e : env_strings) envp.push_back(e.data());
+  envp.push_back(nullptr);
+
+  // 4. Start it. glibc's posix_spawn reports exec failures (ENOENT, EACCES, a missing working
+  //    directory) as its return value.
   pid_t pid = -1;
-  const bool search = program.find('/') == std::string::npos;
-  const int rc = search ? ::posix_spawnp(&pid, program.c_str(), &actions, nullptr, argv.data(), environ)
-                        : ::posix_spawn(&pid, program.c_str(), &actions, nullptr, argv.data(), environ);
+  const int rc = search ? ::posix_spawnp(&pid, program.c_str(), &actions, nullptr, argv.data(), envp.data())
+                        : ::posix_spawn(&pid, program.c_str(), &actions, nullptr, argv.data(), envp.data());
   if (log_fd >= 0) ::close(log_fd);
   if (rc != 0)
-    throw Error(fmt::format("cannot start '{}': {}", program, std::strerror(rc)));
-  ChildProcess child(pid, program);
+    throw Error(fmt::format("cannot start '{}'{}: {}", program_as_given,
+                            output.working_directory.empty() ? "" : " in '" + output.working_directory + "'",
+                            std::strerror(rc)));
+  ChildProcess child(pid, program_as_given);
   child.reaped_ = false;
   return child;
 }

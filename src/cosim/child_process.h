@@ -22,11 +22,17 @@ struct ChildExit {
   bool ok() const { return exited && code == 0; }
 };
 
-/// Where the child's standard output and error go.
-struct ChildOutput {
+/// How the child is started: where its standard output and error go, the folder it runs in and
+/// what it adds to the parent's environment.
+struct ChildOptions {
   /// Empty: the child inherits the parent's stdout/stderr (passed through). Otherwise both are
   /// appended to this file, which is created if needed.
   std::string log_file{};
+  /// Empty: the parent's working directory. Otherwise the child starts in this folder (a relative
+  /// `program` or `log_file` is then still resolved from the parent's).
+  std::string working_directory{};
+  /// "NAME=value" entries set in the child's environment (over the parent's of the same name).
+  std::vector<std::string> environment{};
 };
 
 /// A running child program. The destructor kills it (SIGKILL) and reaps it if it is still
@@ -38,7 +44,7 @@ class ChildProcess {
   /// @throws ferro::Error if the program cannot be started (not found, not executable) or the
   ///         log file cannot be opened; the message names the program and the OS error.
   static ChildProcess Spawn(const std::string& program, const std::vector<std::string>& args,
-                            const ChildOutput& output = {});
+                            const ChildOptions& options = {});
 
   ChildProcess(ChildProcess&& other) noexcept;
   ChildProcess& operator=(ChildProcess&& other) noexcept;

@@ -248,7 +248,7 @@ RunOutcome RunVehicle(const CoupledModel& model, const RunParameters& parameters
   RunOutcome outcome;
   const PreparedVehicle pv = PrepareVehicle(model, parameters);
   VehicleSide vehicle(model.vehicle, model.wheelsets, model.contact_geometry, model.contact_parameters,
-                      *model.reference, model.irregularities, pv.wheel_loads);
+                      *model.reference, model.irregularities, pv.wheel_loads, run.derailment);
   vehicle.SetInitialState(pv.initial);
   ExchangeBuffers x;
   if (coupling != nullptr) coupling->Initialize(&vehicle, &x);

@@ -574,10 +574,11 @@ HuntingMetrics AnalyseHunting(std::span<const double> t, std::span<const double>
     while (i0 < t.size() && t[i0] < t[0] + o.skip_time) ++i0;
   }
   const std::size_t n = t.size() - i0;
-  FERRO_THROW_UNLESS(n >= static_cast<std::size_t>(kMinSamples),
-                     fmt::format("hunting analysis: {} samples after the skip time {} s; expected at least {} "
-                                 "(hint: a longer run or a shorter skip_time)",
-                                 n, o.skip_time, kMinSamples));
+  // Too short a record is the run's property, not a misuse: the message is for the user.
+  if (n < static_cast<std::size_t>(kMinSamples))
+    throw Error(fmt::format("hunting analysis: {} samples after the skip time {} s; expected at least {} "
+                            "(hint: a longer run or a shorter skip_time)",
+                            n, o.skip_time, kMinSamples));
   const auto ts = t.subspan(i0), ys = y.subspan(i0);
 
   // The quasi-static (curving) part y_qs: first the moving average over L_qs of travel.

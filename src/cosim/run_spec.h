@@ -46,6 +46,15 @@ struct RailBodySpec {
   double lateral_damping{37.8e3};      ///< N s/m, ≥ 0
 };
 
+/// Limits that stop a run as a derailment, judged on accepted states (docs/cosim.md §5). The
+/// defaults are geometric: new S1002 wheels on 60E1 touch the gauge corner with the flange at
+/// about 7 mm of lateral shift, and at 45 mm the flange (32.5 mm thick) has passed the gauge
+/// corner onto the rail head; 30 mm above the rail is more than a flange height (28 mm).
+struct DerailmentLimits {
+  double lateral{0.045};  ///< |y| of a wheelset beyond this: the flange has climbed, m
+  double lift{0.030};     ///< a wheel's gap to its rail beyond this, m
+};
+
 struct VehicleRunSpec {
   std::string model_file{};               ///< Multibody model file (resolved path).
   std::vector<std::string> wheelsets{};   ///< Body names, front to back.
@@ -85,6 +94,7 @@ struct RunSpec {
   double track_tol_velocity{2e-5};      ///< ε_v, m/s
   int track_max_iterations{30};
   RailBodySpec rail_body{};           ///< rigid-track runs only
+  DerailmentLimits derailment{};
   /* Vehicle integrator (CVODE). */
   bool vehicle_bdf{false};
   double vehicle_rtol{1e-6};

@@ -167,6 +167,14 @@ void VehicleSide::CheckDerailment(int k, const WheelsetFrame& f, const contact::
                                   bool trial) const {
   const std::string& name = model_->bodies[static_cast<size_t>(wheelsets_[static_cast<size_t>(k)])].name;
   const double y = f.state.X_TS.translation().y();
+  // A derailment is a property of the trajectory: judged on accepted states only. At a trial
+  // state beyond a limit the forces are still defined; failing there made CVODE shrink its step
+  // towards zero at the crossing (200 000 steps, then "too much work" instead of the derailment).
+  // A non-finite state is the one trial failure: CVODE retries with a smaller step.
+  if (trial) {
+    if (!std::isfinite(y)) Fail(true, fmt::format("t = {:.4f} s: wheelset '{}' has a non-finite lateral position", t, name));
+    return;
+  }
   if (!std::isfinite(y) || std::abs(y) > limits_.lateral) {
     Fail(trial, fmt::format(
         "t = {:.4f} s, s = {:.3f} m: derailment: wheelset '{}' is {:.1f} mm off the track centre "

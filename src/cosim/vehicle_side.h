@@ -48,12 +48,6 @@ struct WheelsetOutput {
 /// of μN (an accepted state's): the law is then far outside its validity (docs/cosim.md §1).
 inline constexpr double kKalkerLinearLimit = 3.0;
 
-/// Limits that stop a run as a derailment (docs/cosim.md §5).
-struct DerailmentLimits {
-  double lateral{0.045};  ///< |y| of a wheelset beyond this: the flange has climbed, m
-  double lift{0.030};     ///< a wheel's gap to its rail beyond this, m
-};
-
 class VehicleSide final : public VehicleEndpoint {
  public:
   /// `wheelsets`: body indices, front to back; `static_wheel_loads`: Q0 per wheel (N), used for

@@ -9,3 +9,5 @@ file(GLOB FERRO_IO_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 ferro_add_module(io SOURCES ${FERRO_IO_SOURCES}
   PUBLIC_DEPS ferro::fem ferro::track ferro::multibody ferro::contact ferro::cosim
   PRIVATE_DEPS ferro::math yaml-cpp nlohmann_json::nlohmann_json)
+# plot_scripts.cpp finds scripts/ of this source tree (unless FERRO_SCRIPTS_DIR says otherwise).
+set_source_files_properties(plot_scripts.cpp PROPERTIES COMPILE_DEFINITIONS FERRO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

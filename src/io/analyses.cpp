@@ -10,6 +10,7 @@
 #include <optional>
 
 #include <fmt/format.h>
+#include <nlohmann/json.hpp>
 
 #include "common/error.h"
 #include "common/interrupt.h"
@@ -40,15 +41,20 @@ double SecondsSince(Clock::time_point start) { return std::chrono::duration<doub
    (common/interrupt.h), or the caller's own choice (a Python progress callback, say). */
 std::string StopDescription() {
   const int signal = InterruptSignal();
-  return signal != 0 ? fmt::format("interrupted by {}", InterruptSignalName(signal)) : std::string("stopped by the caller");
+  return signal != 0 ? fmt::format("interrupted by {}", InterruptSignalName(signal))
+                     : std::string("stopped by the caller");
 }
+
+/* `text` as a JSON string, quotes and backslashes escaped (a failure message quotes names). */
+std::string JsonString(const std::string& text) { return nlohmann::json(text).dump(); }
 
 }  // namespace
 
 void MakeOutputDirectory(const std::string& dir) {
   std::error_code ec;
   fs::create_directories(dir, ec);
-  if (ec) throw InputError(fmt::format("--out: error: cannot create the output directory '{}': {}\n", dir, ec.message()));
+  if (ec)
+    throw InputError(fmt::format("--out: error: cannot create the output directory '{}': {}\n", dir, ec.message()));
 }
 
 std::unique_ptr<LoadedTrack> LoadTrackFile(const ModelSource& source, const std::vector<Override>& overrides,
@@ -102,10 +108,11 @@ TrackDynamicRun RunTrackDynamic(const std::string& path, const LoadedTrack& load
                                 const StepProgressFn& on_step) {
   const auto& dyn = loaded.spec.dynamic_analysis;
   if (!dyn.present)
-    throw InputError(fmt::format("{}: error: dynamic_analysis: missing section; expected a "
-                                 "'dynamic_analysis:' section (docs/model-format.md); hint: see "
-                                 "examples/track-dynamics/\n",
-                                 path));
+    throw InputError(
+        fmt::format("{}: error: dynamic_analysis: missing section; expected a "
+                    "'dynamic_analysis:' section (docs/model-format.md); hint: see "
+                    "examples/track-dynamics/\n",
+                    path));
   MakeOutputDirectory(out_dir);
   std::ofstream((fs::path(out_dir) / "resolved_model.yaml").string()) << loaded.resolved;
   TrackDynamicSetup setup;
@@ -132,9 +139,16 @@ TrackDynamicRun RunTrackDynamic(const std::string& path, const LoadedTrack& load
   long total_iterations = 0, total_solves = 0;
   int max_iterations = 0;
   long done = 0;
+  std::string numerical_failure;  // a step that failed: written to summary.json, then rethrown
   for (long i = 1; i <= n; ++i) {
     const auto ts = Clock::now();
-    const track::StepReport r = td.Step();
+    track::StepReport r;
+    try {
+      r = td.Step();
+    } catch (const NumericalError& e) {
+      numerical_failure = e.what();
+      break;
+    }
     step_seconds += SecondsSince(ts);
     done = i;
     total_iterations += r.iterations;
@@ -154,7 +168,9 @@ TrackDynamicRun RunTrackDynamic(const std::string& path, const LoadedTrack& load
   TrackDynamicRun out;
   out.completed = done == n;
   out.t_end = td.state().t;
-  if (!out.completed) out.failure = fmt::format("{} after step {} of {}", StopDescription(), done, n);
+  if (!out.completed)
+    out.failure = numerical_failure.empty() ? fmt::format("{} after step {} of {}", StopDescription(), done, n)
+                                            : numerical_failure;
   out.num_dofs = setup.num_dofs;
   out.steps = done;
   out.time_step = dyn.integrator.time_step;
@@ -168,10 +184,11 @@ TrackDynamicRun RunTrackDynamic(const std::string& path, const LoadedTrack& load
       "{{\n  \"completed\": {},\n{}  \"t_end\": {},\n  \"dofs\": {},\n  \"steps\": {},\n  \"time_step\": {},\n"
       "  \"step_ms_mean\": {:.4f},\n  \"iterations_mean\": {:.3f},\n  \"iterations_max\": {},\n"
       "  \"solves_mean\": {:.3f},\n  \"vtk_frames\": {}\n}}\n",
-      out.completed, out.completed ? std::string() : fmt::format("  \"failure\": \"{}\",\n", out.failure), out.t_end,
-      out.num_dofs, out.steps, out.time_step, out.step_ms_mean, out.iterations_mean, out.iterations_max,
+      out.completed, out.completed ? std::string() : fmt::format("  \"failure\": {},\n", JsonString(out.failure)),
+      out.t_end, out.num_dofs, out.steps, out.time_step, out.step_ms_mean, out.iterations_mean, out.iterations_max,
       out.solves_mean, out.vtk_frames);
   std::ofstream((fs::path(out_dir) / "summary.json").string()) << out.summary_json;
+  if (!numerical_failure.empty()) throw NumericalError(numerical_failure);
   return out;
 }
 
@@ -203,26 +220,33 @@ MbsRun RunMbs(MbsSpec* spec, const std::string& out_dir,
   const double t_end = spec->simulation.t_end;
   double t_reached = spec->initial.t;
   bool stopped = false;
-  sim.Run(spec->initial, [&](const mb::OutputSample& s) {
-    writer.Write(s);
-    t_reached = s.state->t;
-    const double balance = s.energy.total() + s.dissipated - s.external_work;
-    if (!balance_0) balance_0 = balance;
-    const bool go_on = on_sample ? on_sample(s, balance - *balance_0) : true;
-    stopped = !go_on;
-    return go_on;
-  });
+  std::string numerical_failure;  // the integration failed: written to summary.json, then rethrown
+  try {
+    sim.Run(spec->initial, [&](const mb::OutputSample& s) {
+      writer.Write(s);
+      t_reached = s.state->t;
+      const double balance = s.energy.total() + s.dissipated - s.external_work;
+      if (!balance_0) balance_0 = balance;
+      const bool go_on = on_sample ? on_sample(s, balance - *balance_0) : true;
+      stopped = !go_on;
+      return go_on;
+    });
+  } catch (const NumericalError& e) {
+    numerical_failure = e.what();
+  }
   out.wall_seconds = SecondsSince(start);
   out.rhs_evaluations = sim.rhs_evaluations();
-  out.completed = !stopped || t_reached >= t_end - 1e-12;
+  out.completed = numerical_failure.empty() && (!stopped || t_reached >= t_end - 1e-12);
   out.t_end = t_reached;
-  if (!out.completed) out.failure = StopDescription();
-  writer.Finish(spec->resolved,
-                fmt::format("\"wall_time_s\": {:.6g},\n  \"rhs_evaluations\": {},\n  \"completed\": {},\n  "
-                            "\"t_end\": {:.9g}{}",
-                            out.wall_seconds, out.rhs_evaluations, out.completed, out.t_end,
-                            out.completed ? std::string() : fmt::format(",\n  \"failure\": \"{}\"", out.failure)));
+  if (!out.completed) out.failure = numerical_failure.empty() ? StopDescription() : numerical_failure;
+  writer.Finish(
+      spec->resolved,
+      fmt::format("\"wall_time_s\": {:.6g},\n  \"rhs_evaluations\": {},\n  \"completed\": {},\n  "
+                  "\"t_end\": {:.9g}{}",
+                  out.wall_seconds, out.rhs_evaluations, out.completed, out.t_end,
+                  out.completed ? std::string() : fmt::format(",\n  \"failure\": {}", JsonString(out.failure))));
   out.samples = writer.samples();
+  if (!numerical_failure.empty()) throw NumericalError(numerical_failure);
   return out;
 }
 
@@ -238,8 +262,10 @@ std::unique_ptr<LoadedContactCase> LoadContactCaseFile(const ModelSource& source
   for (const auto& item : geometry.items()) {
     SourceLocation where = item.where;
     if (where.file.empty()) where = {source.path, 0, 0};
-    if (item.severity == Diagnostic::Severity::kError) diagnostics->Error(where, item.key_path, item.message);
-    else diagnostics->Warning(where, item.key_path, item.message);
+    if (item.severity == Diagnostic::Severity::kError)
+      diagnostics->Error(where, item.key_path, item.message);
+    else
+      diagnostics->Warning(where, item.key_path, item.message);
   }
   if (diagnostics->has_errors()) return nullptr;
   return loaded;
@@ -276,9 +302,10 @@ namespace {
 cosim::RunOutcome RunMapped(const LoadedRun& run, const cosim::RunParameters& parameters, const std::string& dir,
                             const TrackProgram& program, cosim::RunObserver* observer) {
   if (run.source.text)
-    throw InputError(fmt::format("{}: error: run.deployment: a mapped run needs its run file on disk; expected "
-                                 "in_process for a run built from text, got mapped\n",
-                                 run.source.path));
+    throw InputError(
+        fmt::format("{}: error: run.deployment: a mapped run needs its run file on disk; expected "
+                    "in_process for a run built from text, got mapped\n",
+                    run.source.path));
   const std::string exchange = fs::absolute(fs::path(dir) / "exchange.mmap").string();
   // Each side waits through the other's whole computation (a track iteration, a vehicle step):
   // spin up to 2 ms before blocking, so that a wake-up does not cost a scheduler round trip.
@@ -291,7 +318,7 @@ cosim::RunOutcome RunMapped(const LoadedRun& run, const cosim::RunParameters& pa
     args.push_back("--set");
     args.push_back(o.key_path + "=" + o.value);
   }
-  cosim::ChildOutput log;
+  cosim::ChildOptions log;
   log.log_file = (fs::path(dir) / "track-server.log").string();
   std::error_code ec;
   fs::remove(log.log_file, ec);  // the log of this run only

@@ -409,28 +409,46 @@ std::string CollectLines(const std::string& log, const std::string& tag) {
   return out;
 }
 
-std::string Quote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
+}  // namespace
+
+cosim::ChildExit RunCcxJob(const std::string& ccx, const fs::path& dir, const std::string& job, int threads) {
+  const fs::path log_path = dir / (job + ".log");
+  std::error_code ec;
+  fs::remove(log_path, ec);
+  try {
+    cosim::ChildOptions options;
+    options.log_file = log_path.string();
+    options.working_directory = dir.string();
+    options.environment = {fmt::format("OMP_NUM_THREADS={}", std::max(1, threads))};
+    cosim::ChildProcess child = cosim::ChildProcess::Spawn(ccx, {"-i", job}, options);
+    cosim::ChildExit exit;
+    while (!child.WaitFor(1.0, &exit)) {
+    }
+    return exit;
+  } catch (const Error& e) {
+    std::ofstream(log_path, std::ios::app) << "*ERROR ferro: " << e.what() << "\n";
+    cosim::ChildExit exit;
+    exit.exited = true;
+    exit.code = 127;
+    return exit;
+  }
 }
+
+namespace {
 
 /* Runs ccx on dir/job.inp; returns false with a message if it fails or prints *ERROR. */
 bool RunJob(const fs::path& dir, const std::string& job, const CalculixRunOptions& options, double* seconds,
             std::string* warnings, std::string* message) {
   const fs::path log_path = dir / (job + ".log");
-  const std::string cmd = fmt::format("cd {} && OMP_NUM_THREADS={} {} -i {} > {} 2>&1", Quote(dir.string()),
-                                      std::max(1, options.threads), options.ccx, Quote(job),
-                                      Quote(log_path.string()));
   const auto t0 = std::chrono::steady_clock::now();
-  const int rc = std::system(cmd.c_str());
+  const cosim::ChildExit exit = RunCcxJob(options.ccx, dir, job, std::max(1, options.threads));
   *seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::string log;
   ReadText(log_path, &log);
   *warnings += CollectLines(log, "*WARNING");
   const std::string errors = CollectLines(log, "*ERROR");
-  if (rc != 0 || !errors.empty()) {
-    *message = fmt::format("ccx failed on {} (exit status {}){}{}; see {}", (dir / (job + ".inp")).string(), rc,
+  if (!exit.ok() || !errors.empty()) {
+    *message = fmt::format("ccx failed on {} ({}){}{}; see {}", (dir / (job + ".inp")).string(), exit.Describe(),
                            errors.empty() ? "" : ":\n", errors, log_path.string());
     return false;
   }

@@ -36,10 +36,12 @@
 /// u − u₁ with 7 digits of its own. u = u₁ + (u − u₁) then holds about 14 digits. Nodes b and d
 /// carry no stiffness, so the second solve is the same problem.
 
+#include <filesystem>
 #include <optional>
 #include <string>
 
 #include "common/eigen_types.h"
+#include "cosim/child_process.h"
 #include "fem/mesh.h"
 
 namespace ferro::io {
@@ -87,6 +89,13 @@ struct CalculixRunReport {
 /// @returns false on failure (u is then left unchanged).
 bool RunCalculix(const std::string& deck_path, VecX* u, std::string* message,
                  const CalculixRunOptions& options = {}, CalculixRunReport* report = nullptr);
+
+/// Runs `ccx -i job` in the folder `dir` with OMP_NUM_THREADS = `threads` (no shell: any folder
+/// name is safe) and waits for it; its standard output and error go to dir/job.log (replaced).
+/// A ccx that cannot be started is reported as exit code 127 with an `*ERROR` line in the log
+/// saying why, so that callers read every failure from the log the same way.
+cosim::ChildExit RunCcxJob(const std::string& ccx, const std::filesystem::path& dir, const std::string& job,
+                           int threads);
 
 /// True if `ccx -v` runs and reports a version; `version` receives it (e.g. "2.20").
 bool IsCalculixAvailable(const std::string& ccx = "ccx", std::string* version = nullptr);

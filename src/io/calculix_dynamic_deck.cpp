@@ -14,6 +14,7 @@
 #include "common/error.h"
 #include "fem/assembly.h"
 #include "fem/beam_element.h"
+#include "io/calculix_deck.h"
 
 namespace ferro::io {
 namespace {
@@ -234,9 +235,8 @@ bool RunCalculixDynamic(const std::string& deck_path, const CalculixDynamicCase&
   const fs::path p(deck_path);
   const std::string job = p.stem().string();
   const fs::path dir = p.has_parent_path() ? p.parent_path() : fs::path(".");
-  const std::string cmd = "cd '" + dir.string() + "' && " + ccx + " -i '" + job + "' > '" + job + ".log' 2>&1";
   const auto t0 = std::chrono::steady_clock::now();
-  const int status = std::system(cmd.c_str());
+  const cosim::ChildExit exit = RunCcxJob(ccx, dir, job, 1);
   result->seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const auto tail = [&]() {
     std::ifstream in((dir / (job + ".log")).string());
@@ -245,8 +245,8 @@ bool RunCalculixDynamic(const std::string& deck_path, const CalculixDynamicCase&
     const std::string text = s.str();
     return text.size() > 2000 ? text.substr(text.size() - 2000) : text;
   };
-  if (status != 0) {
-    *message = fmt::format("ccx exited with status {}:\n{}", status, tail());
+  if (!exit.ok()) {
+    *message = fmt::format("ccx {}:\n{}", exit.Describe(), tail());
     return false;
   }
   // Row of each printed ccx node in the result vector.

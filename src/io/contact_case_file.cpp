@@ -51,6 +51,21 @@ bool ParseAuto(const std::string& t, double* x) {
 }
 std::string FormatAuto(double x) { return std::isnan(x) ? std::string("auto") : std::string(); }
 
+// The most steps a range swept in a case may take: each is a contact solution (a sweep step or
+// a Δr point) or a conicity integration, so a tiny step in a legal range is refused here rather
+// than overflowing a count or running for days.
+constexpr double kMaxSweepSteps = 1e5;
+constexpr double kMaxDeltaRPoints = 1e5;  // on each side of the centre: 30 mm at 0.3 µm
+constexpr double kMaxAmplitudes = 1e4;
+
+/* "" if `span` (m) in steps of `step` (m) takes at most `max_steps` steps, else the message. */
+std::string CheckStepCount(double span, double step, double max_steps, const char* what) {
+  const double steps = span / step;
+  if (steps <= max_steps) return std::string();
+  return fmt::format("expected at most {:.0f} {}, got {:.3g} ({:.6g} mm in steps of {:.3g} mm); make the step larger",
+                     max_steps, what, steps, span * 1e3, step * 1e3);
+}
+
 void DeclareProfileRef(Archive* a, ContactCaseSpec::ProfileRef* r, const std::string* base_dir) {
   a->Text({.key = "profile", .value = &r->path, .required = true, .doc = "the profile file (formats: docs/contact.md)",
            .file_base_dir = base_dir});
@@ -131,8 +146,9 @@ void DeclareContact(Archive* a, contact::ContactModelParameters* p, bool* rail_m
           },
           .doc = "Polach's parameters (dry defaults, UNVERIFIED)"});
   a->Map({.key = "fastsim", .declare = [p](Archive* m) {
-            m->Integer({.key = "nx", .value = &p->fastsim.nx, .min = 2, .max = 100000, .doc = "strips along x"});
-            m->Integer({.key = "ny", .value = &p->fastsim.ny, .min = 2, .max = 100000, .doc = "strips along y"});
+            // At most 1000 × 1000 cells: FASTSIM's cost is nx·ny per contact evaluation.
+            m->Integer({.key = "nx", .value = &p->fastsim.nx, .min = 2, .max = 1000, .doc = "strips along x"});
+            m->Integer({.key = "ny", .value = &p->fastsim.ny, .min = 2, .max = 1000, .doc = "strips along y"});
           },
           .doc = "FASTSIM's discretisation"});
 }
@@ -150,6 +166,9 @@ void DeclareSweep(Archive* a, ContactSweepSpec* s) {
             m->Number({.key = "step", .value = &s->lateral_step, .noun = "a step", .unit = kMm,
                        .range = schema::AboveUpTo(0.0, 50.0), .doc = "step"});
             m->Check("to", [s] { return s->lateral_to < s->lateral_from ? std::string("expected to >= from") : std::string(); });
+            m->Check("step", [s] {
+              return CheckStepCount(s->lateral_to - s->lateral_from, s->lateral_step, kMaxSweepSteps, "sweep steps");
+            });
           },
           .doc = "the lateral shifts swept"});
   a->Map({.key = "yaw_mrad", .declare = [s](Archive* m) {
@@ -166,6 +185,9 @@ void DeclareConicity(Archive* a, ConicitySpec* c) {
              .range = schema::AboveUpTo(0.0, 30.0), .doc = "Δr(y) is computed on ±range"});
   a->Number({.key = "lateral_step_mm", .value = &c->lateral_step, .noun = "a step", .unit = kMm,
              .range = schema::AboveUpTo(0.0, 5.0), .doc = "step of Δr(y)"});
+  a->Check("lateral_step_mm", [c] {
+    return CheckStepCount(c->lateral_range, c->lateral_step, kMaxDeltaRPoints, "Δr(y) points on each side");
+  });
   a->Map({.key = "amplitudes_mm", .declare = [c](Archive* m) {
             m->Number({.key = "from", .value = &c->amplitude_from, .noun = "an amplitude", .unit = kMm,
                        .range = schema::AboveUpTo(0.0, 30.0), .doc = "first amplitude of the equivalent conicity"});
@@ -179,6 +201,15 @@ void DeclareConicity(Archive* a, ConicitySpec* c) {
                                        internal::FormatDouble(c->lateral_range * 1e3),
                                        internal::FormatDouble(c->amplitude_to * 1e3))
                          : std::string();
+            });
+            m->Check("from", [c] {
+              return c->amplitude_from > c->amplitude_to
+                         ? fmt::format("expected from <= to ({} mm), got {} mm", internal::FormatDouble(c->amplitude_to * 1e3),
+                                       internal::FormatDouble(c->amplitude_from * 1e3))
+                         : std::string();
+            });
+            m->Check("step", [c] {
+              return CheckStepCount(c->amplitude_to - c->amplitude_from, c->amplitude_step, kMaxAmplitudes, "amplitudes");
             });
           },
           .doc = "the amplitudes of EN 15302's equivalent conicity"});

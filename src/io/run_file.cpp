@@ -118,6 +118,15 @@ void DeclareRun(Archive* a, cosim::RunSpec* run) {
   schema::Choice<cosim::Deployment>(a, "deployment", &run->deployment,
                                     {{"in_process", cosim::Deployment::kInProcess}, {"mapped", cosim::Deployment::kMapped}},
                                     "one program, or two exchanging through a memory-mapped file");
+  a->Map({.key = "derailment", .declare = [run](Archive* m) {
+            m->Number({.key = "lateral_mm", .value = &run->derailment.lateral, .noun = "a distance",
+                       .unit = schema::kMillimetre, .range = schema::Within(1.0, 100.0),
+                       .doc = "a wheelset this far off the track centre has derailed (the flange has climbed the rail)"});
+            m->Number({.key = "lift_mm", .value = &run->derailment.lift, .noun = "a height", .unit = schema::kMillimetre,
+                       .range = schema::Within(1.0, 100.0),
+                       .doc = "a wheel this far above its rail, out of contact, has derailed"});
+          },
+          .doc = "limits that stop the run as a derailment, on accepted states (docs/cosim.md §5)"});
   a->Check("skip_time", [run] {
     return run->skip_time < run->duration
                ? std::string()

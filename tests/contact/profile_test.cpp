@@ -222,6 +222,40 @@ TEST(ProfileValidation, LoopIsRejected) {
   EXPECT_NE(d.Format().find("crosses itself (a loop)"), std::string::npos) << d.Format();
 }
 
+TEST(ProfileValidation, LoopsAreFoundOnALongProfileAndTheFirstInFileOrderIsReported) {
+  // 20 001 points 0.01 mm apart with the small loop above inserted before point k = 15 000
+  // and/or k = 18 000 (the points after it shifted 3 mm on): the sweep over segments sorted by y
+  // must find each loop and report the first in the file's order. Loop point a (0-based) is the
+  // first inserted; segment a–a+1 crosses segment a+2–a+3 (1-based: a+1–a+2 and a+3–a+4).
+  const auto profile = [](bool early, bool late) {
+    std::vector<double> y, z;
+    double shift = 0.0;
+    for (int k = 0; k <= 20000; ++k) {
+      if ((early && k == 15000) || (late && k == 18000)) {
+        const double y0 = 1e-5 * k + shift;
+        for (double dy : {1e-3, 2e-3, 1.8e-3, 1.7e-3, 2.2e-3}) y.push_back(y0 + dy);
+        for (double dz : {0.0, 0.0, 1e-3, -1e-3, -1e-3}) z.push_back(dz);
+        shift += 3e-3;
+      }
+      y.push_back(1e-5 * k + shift);
+      z.push_back(0.0);
+    }
+    return Points(y, z);
+  };
+  Diagnostics both;
+  EXPECT_FALSE(ValidateProfilePoints(profile(true, true), &both));
+  EXPECT_NE(both.Format().find("crosses itself (a loop): segment 15001–15002 crosses segment 15003–15004"),
+            std::string::npos)
+      << both.Format();
+  Diagnostics late_only;
+  EXPECT_FALSE(ValidateProfilePoints(profile(false, true), &late_only));
+  EXPECT_NE(late_only.Format().find("crosses itself (a loop): segment 18001–18002 crosses segment 18003–18004"),
+            std::string::npos)
+      << late_only.Format();
+  Diagnostics none;
+  EXPECT_TRUE(ValidateProfilePoints(profile(false, false), &none)) << none.Format();
+}
+
 TEST(ProfileValidation, BuildThrowsWithTheMessage) {
   EXPECT_THROW(Profile::Build(Points({0, 1e-3}, {0, 0})), InputError);
 }

@@ -467,7 +467,7 @@ TEST(ChildProcess, EndToEndWithSpawnedProgram) {
   MappedChannel ch = MappedChannel::Create(path, kMaxRequest, kMaxResponse);
   ::setenv(kPeerEnv, path.c_str(), 1);
   ChildProcess peer = ChildProcess::Spawn(
-      "/proc/self/exe", {"--gtest_filter=MappedChannelPeerProgram.Serve"}, ChildOutput{log});
+      "/proc/self/exe", {"--gtest_filter=MappedChannelPeerProgram.Serve"}, ChildOptions{log});
   ::unsetenv(kPeerEnv);
   RequestStream stream;
   std::vector<double> req(kMaxRequest), resp(kMaxResponse), want(kMaxResponse);
@@ -507,7 +507,7 @@ TEST(ChildProcess, ReportsExitCodeAndSignal) {
 TEST(ChildProcess, MissingProgramIsAnError) {
   ExpectError([] { ChildProcess::Spawn("/nonexistent/ferro-peer", {}); },
               {"cannot start '/nonexistent/ferro-peer': No such file or directory"});
-  ExpectError([] { ChildProcess::Spawn("sh", {}, ChildOutput{"/nonexistent/dir/log"}); },
+  ExpectError([] { ChildProcess::Spawn("sh", {}, ChildOptions{"/nonexistent/dir/log"}); },
               {"cannot open its log file '/nonexistent/dir/log'"});
 }
 

@@ -128,6 +128,41 @@ TEST(ContactCaseFile, SetOverridesAreAppliedAndLocated) {
   EXPECT_NE(d2.Format().find("track: unknown key 'gauge'; expected one of {gauge_mm, gauge_depth_mm, rails}"), std::string::npos) << d2.Format();
 }
 
+TEST(ContactCaseFile, StepsTooSmallForTheirRangeAreRefusedAtTheirKey) {
+  // Each is inside its own key's range, but the count it asks for is not: before, a conicity
+  // step of 1e-12 mm overflowed an int in the Δr writer and a sweep step of 1e-9 mm gave 0 steps.
+  const std::string sweep =
+      "sweep:\n"
+      "  wheel_load: 10000\n"
+      "  speed: 2\n"
+      "  lateral_mm: {from: 0, to: 10, step: 1e-9}\n";
+  const std::string conicity =
+      "conicity:\n"
+      "  lateral_range_mm: 10\n"
+      "  lateral_step_mm: 1e-12\n"
+      "  amplitudes_mm: {from: 3, to: 1, step: 1e-9}\n";
+  Diagnostics d;
+  ParseContactCase(Case() + sweep + conicity, "case.yaml", Profiles(),
+                   {{"contact.fastsim.nx", "100000"}}, &d);
+  const std::string m = d.Format();
+  EXPECT_NE(m.find("case.yaml:14:39: error: sweep.lateral_mm.step: expected at most 100000 sweep steps, got 1e+10 "
+                   "(10 mm in steps of 1e-09 mm); make the step larger"),
+            std::string::npos)
+      << m;
+  EXPECT_NE(m.find("case.yaml:17:20: error: conicity.lateral_step_mm: expected at most 100000 Δr(y) points on each side"),
+            std::string::npos)
+      << m;
+  EXPECT_NE(m.find("conicity.amplitudes_mm.from: expected from <= to (1 mm), got 3 mm"), std::string::npos) << m;
+  EXPECT_NE(m.find("contact.fastsim.nx: expected an integer"), std::string::npos) << m;
+  // The limits are not below what a user needs: the EN 15302 amplitudes (0.1 mm) and a fine Δr.
+  Diagnostics ok;
+  ParseContactCase(Case() +
+                       "conicity: {lateral_range_mm: 15, lateral_step_mm: 0.001, amplitudes_mm: {from: 0.1, to: 10, "
+                       "step: 0.01}}\n",
+                   "case.yaml", Profiles(), {}, &ok);
+  EXPECT_FALSE(ok.has_errors()) << ok.Format();
+}
+
 TEST(ContactCaseFile, MissingSectionsAreReported) {
   Diagnostics d;
   ParseContactCase("contact: {friction: 0.3}\n", "case.yaml", Profiles(), {}, &d);
