@@ -5,7 +5,7 @@ function(ferro_add_test_dir dir deps labels)
     get_filename_component(_name ${_src} NAME_WE)
     set(_labels ${labels})
     # Tests against analytical solutions carry the validation label wherever they live.
-    if(_name MATCHES "on_foundation|mbs_simulator|contact_geometry|hertz|creep|wheel_rail_contact|en15302")
+    if(_name MATCHES "on_foundation|mbs_simulator|contact_geometry|hertz|creep|wheel_rail_contact|en15302|kik_piotrowski")
       list(APPEND _labels validation)
     endif()
     ferro_add_test(${dir}_${_name} SOURCES ${_src} DEPS ${deps} LABELS "${_labels}")

@@ -144,13 +144,24 @@ CreepForce CalcPolach(const CreepInput& in, const PolachParameters& p) {
   return f;
 }
 
+namespace internal {
+
+FastsimFlexibility CalcFastsimFlexibility(double a, double b, double G, double nu) {
+  const KalkerCoefficients k = CalcKalkerCoefficients(a / b, nu);
+  FastsimFlexibility f;
+  f.L1 = 8.0 * a / (3.0 * k.c11 * G);
+  f.L2 = 8.0 * a / (3.0 * k.c22 * G);
+  f.L3 = kPi * a * std::sqrt(a / b) / (4.0 * k.c23 * G);
+  return f;
+}
+
+}  // namespace internal
+
 CreepForce CalcFastsim(const CreepInput& in, const FastsimParameters& p) {
   CheckInput(in);
   FERRO_THROW_UNLESS(p.nx >= 2 && p.ny >= 2, "FASTSIM: expected nx, ny >= 2");
-  const KalkerCoefficients k = CalcKalkerCoefficients(in.a / in.b, in.nu);
   const double a = in.a, b = in.b;
-  const double L1 = 8.0 * a / (3.0 * k.c11 * in.G), L2 = 8.0 * a / (3.0 * k.c22 * in.G);
-  const double L3 = kPi * a * std::sqrt(a / b) / (4.0 * k.c23 * in.G);
+  const internal::FastsimFlexibility flex = internal::CalcFastsimFlexibility(a, b, in.G, in.nu);
   const double dy = 2.0 * b / p.ny;
   // Parabolic pressure, scaled so that its sum over the grid's cells is exactly N (then the
   // saturated force never exceeds μN).
@@ -169,27 +180,9 @@ CreepForce CalcFastsim(const CreepInput& in, const FastsimParameters& p) {
   for (int j = 0; j < p.ny; ++j) {
     const double y = -b + (j + 0.5) * dy;
     const double aj = a * std::sqrt(std::max(0.0, 1.0 - (y / b) * (y / b)));
-    const double dx = 2.0 * aj / p.nx;
-    double px = 0.0, py = 0.0, x_prev = aj;
-    for (int i = 0; i < p.nx; ++i) {
-      // Cell centres from the leading edge x = aj towards the trailing edge; the rigid slip is
-      // integrated exactly between centres, then the traction is bounded by μ p_n.
-      const double x = aj - (i + 0.5) * dx, step = x_prev - x;
-      px -= (in.xi_x / L1 - in.phi * y / L3) * step;
-      py -= (in.xi_y / L2) * step + (in.phi / L3) * 0.5 * (x_prev * x_prev - x * x);
-      x_prev = x;
-      const double pn = p0 * std::max(0.0, 1.0 - (x / a) * (x / a) - (y / b) * (y / b));
-      const double pmax = in.mu * pn, pt = std::hypot(px, py);
-      if (pt > pmax) {
-        const double sc = pt > 0.0 ? pmax / pt : 0.0;
-        px *= sc;
-        py *= sc;
-      }
-      const double dA = dx * dy;
-      f.fx += px * dA;
-      f.fy += py * dA;
-      f.mz += (x * py - y * px) * dA;
-    }
+    // Cell centres from the leading edge x = aj towards the trailing edge.
+    const auto pressure = [&](double x) { return p0 * std::max(0.0, 1.0 - (x / a) * (x / a) - (y / b) * (y / b)); };
+    internal::AddFastsimStrip(y, aj, p.nx, dy, flex, in, pressure, &f);
   }
   return f;
 }

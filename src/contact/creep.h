@@ -14,6 +14,8 @@
 /// [Kalker 1990, Table E.3] (a = semi-axis along the rolling direction; docs/references.md).
 /// Every law saturates at μN except Kalker linear (valid only for small creepage).
 
+#include <cmath>
+
 #include "contact/hertz.h"
 
 namespace ferro::contact {
@@ -72,6 +74,43 @@ CreepForce CalcPolach(const CreepInput& in, const PolachParameters& p);
 /// L1 = 8a/(3 C11 G), L2 = 8a/(3 C22 G), L3 = π a √(a/b)/(4 C23 G) and the parabolic pressure.
 /// [Kalker, VSD 11, 1982]
 CreepForce CalcFastsim(const CreepInput& in, const FastsimParameters& p);
+
+namespace internal {
+
+/* FASTSIM's flexibilities L1, L2, L3 (m/Pa) for the ellipse a, b with Kalker's coefficients. */
+struct FastsimFlexibility {
+  double L1{0.0}, L2{0.0}, L3{0.0};
+};
+FastsimFlexibility CalcFastsimFlexibility(double a, double b, double G, double nu);
+
+/* FASTSIM along one strip at lateral position y (m) from its leading edge x = half_length to the
+   trailing edge in `cells` cells, strip width dy (m): the rigid slip integrated exactly between
+   cell centres, the traction bounded by μ·pressure(x) (Pa). Adds the strip's forces and moment
+   (about the origin of x, y) to *f. Shared by the elliptic and the Kik–Piotrowski patch. */
+template <class Pressure>
+void AddFastsimStrip(double y, double half_length, int cells, double dy, const FastsimFlexibility& flex,
+                     const CreepInput& in, const Pressure& pressure, CreepForce* f) {
+  const double dx = 2.0 * half_length / cells;
+  double px = 0.0, py = 0.0, x_prev = half_length;
+  for (int i = 0; i < cells; ++i) {
+    const double x = half_length - (i + 0.5) * dx, step = x_prev - x;
+    px -= (in.xi_x / flex.L1 - in.phi * y / flex.L3) * step;
+    py -= (in.xi_y / flex.L2) * step + (in.phi / flex.L3) * 0.5 * (x_prev * x_prev - x * x);
+    x_prev = x;
+    const double pmax = in.mu * pressure(x), pt = std::hypot(px, py);
+    if (pt > pmax) {
+      const double sc = pt > 0.0 ? pmax / pt : 0.0;
+      px *= sc;
+      py *= sc;
+    }
+    const double dA = dx * dy;
+    f->fx += px * dA;
+    f->fy += py * dA;
+    f->mz += (x * py - y * px) * dA;
+  }
+}
+
+}  // namespace internal
 
 CreepForce CalcCreepForce(CreepModel model, const CreepInput& in, const PolachParameters& polach,
                           const FastsimParameters& fastsim);

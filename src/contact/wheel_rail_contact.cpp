@@ -37,7 +37,6 @@ void MoveContactsWithRail(const Eigen::Isometry3d& X_TR_from, const Eigen::Isome
 void CalcForcesAtContacts(const WheelsetTrackGeometry& g, const ContactModelParameters& p, Side side,
                           const WheelsetState& ws_state, const RailState& rail, ContactMemory* memory,
                           WheelForces* out) {
-  (void)g;
   const int si = static_cast<int>(side);
   out->count = 0;
   out->f_T.setZero();
@@ -50,11 +49,23 @@ void CalcForcesAtContacts(const WheelsetTrackGeometry& g, const ContactModelPara
   std::array<double, kMaxContactsPerWheel> impact{};
   std::array<double, kMaxContactsPerWheel> s_w_now{};
   for (int k = 0; k < out->geometry.count; ++k) {
-    const ContactPoint& c = out->geometry.points[k];
+    ContactPoint c = out->geometry.points[k];
     if (c.gap + c.ridge_depth >= 0.0) continue;
     ContactForces& cf = out->contacts[out->count];
-    cf.point = c;
     cf.penetration = -(c.gap + c.ridge_depth);
+    const double s_w_search = c.s_w;
+    cf.pressure_centre = 0.0;
+    const bool kik_piotrowski = p.normal_model == NormalModel::kKikPiotrowski;
+    KikPiotrowskiPatch patch;
+    if (kik_piotrowski) {
+      // The patch of the profiles' virtual interpenetration; the force acts at its pressure centre.
+      LateralGap gap;
+      CalcLateralGap(g, side, ws_state.X_TS, rail.X_TR, c, p.kik_piotrowski.epsilon * cf.penetration, &gap);
+      CalcKikPiotrowskiPatch(gap, cf.penetration, E_star, p.kik_piotrowski, &patch);
+      MoveToPressureCentre(g, side, gap, patch, &c);
+      cf.pressure_centre = patch.pressure_centre;
+    }
+    cf.point = c;
     const Vec3 p_TC = 0.5 * (c.p_TCw + c.p_TCr);
     const Vec3 v_Cw = ws_state.v_TS + w_TA.cross(p_TC - p_TSo);
     const Vec3 v_Cr = rail.v_TR + rail.w_TR.cross(p_TC - rail.X_TR.translation());
@@ -63,14 +74,27 @@ void CalcForcesAtContacts(const WheelsetTrackGeometry& g, const ContactModelPara
     // Impact velocity: kept from the step where this contact (same place on the wheel) began.
     double v0 = std::max(0.0, cf.penetration_rate);
     for (int q = 0; q < memory->previous_count[si]; ++q)
-      if (std::abs(memory->previous_s_w[si][q] - c.s_w) < 2e-3) v0 = memory->impact_velocity[si][q];
+      if (std::abs(memory->previous_s_w[si][q] - s_w_search) < 2e-3) v0 = memory->impact_velocity[si][q];
     impact[out->count] = v0;
-    s_w_now[out->count] = c.s_w;
-    const double B = EffectiveLateralCurvature(0.5 * (c.kappa_wy + c.kappa_ry), -c.gap, c.zone_half_width, c.zone_resolution);
-    const HertzEllipse h = CalcHertzEllipse(0.5 * (c.kappa_wx + c.kappa_rx), B, E_star);
-    cf.hertz_clamped = h.clamped;
-    cf.normal_force = NormalForce(h.stiffness, cf.penetration, cf.penetration_rate, v0, p.normal);
-    h.SemiAxes(cf.normal_force, &cf.a, &cf.b);
+    s_w_now[out->count] = s_w_search;
+    if (kik_piotrowski) {
+      // The damping law scales the static force N_KP(δ) as it scales Hertz's K_H δ^{3/2}.
+      const double stiffness = patch.normal_force / std::pow(cf.penetration, 1.5);
+      cf.hertz_clamped = false;
+      cf.normal_force = NormalForce(stiffness, cf.penetration, cf.penetration_rate, v0, p.normal);
+      cf.a = patch.a_equivalent;
+      cf.b = patch.b_equivalent;
+      cf.area = patch.area;
+      cf.max_pressure = patch.normal_force > 0.0 ? patch.p0 * cf.normal_force / patch.normal_force : 0.0;
+    } else {
+      const double B = EffectiveLateralCurvature(0.5 * (c.kappa_wy + c.kappa_ry), -c.gap, c.zone_half_width, c.zone_resolution);
+      const HertzEllipse h = CalcHertzEllipse(0.5 * (c.kappa_wx + c.kappa_rx), B, E_star);
+      cf.hertz_clamped = h.clamped;
+      cf.normal_force = NormalForce(h.stiffness, cf.penetration, cf.penetration_rate, v0, p.normal);
+      h.SemiAxes(cf.normal_force, &cf.a, &cf.b);
+      cf.area = kPi * cf.a * cf.b;
+      cf.max_pressure = cf.area > 0.0 ? 1.5 * cf.normal_force / cf.area : 0.0;
+    }
     const double V = std::max(p.min_speed, std::abs(ws_state.v_TS.dot(c.R_TC.col(0))));
     cf.xi_x = slip_C.x() / V;
     cf.xi_y = slip_C.y() / V;
@@ -87,7 +111,9 @@ void CalcForcesAtContacts(const WheelsetTrackGeometry& g, const ContactModelPara
       in.xi_y = cf.xi_y;
       in.phi = cf.phi;
       in.speed = V;
-      cf.creep = CalcCreepForce(p.creep_model, in, p.polach, p.fastsim);
+      cf.creep = kik_piotrowski && p.creep_model == CreepModel::kFastsim
+                     ? CalcKikPiotrowskiFastsim(patch, cf.normal_force, in, p.fastsim.nx)
+                     : CalcCreepForce(p.creep_model, in, p.polach, p.fastsim);
     } else {
       cf.creep = {};
     }
@@ -101,6 +127,10 @@ void CalcForcesAtContacts(const WheelsetTrackGeometry& g, const ContactModelPara
     memory->impact_velocity[si][k] = impact[k];
     memory->previous_s_w[si][k] = s_w_now[k];
   }
+}
+
+const char* ToString(NormalModel model) {
+  return model == NormalModel::kKikPiotrowski ? "kik_piotrowski" : "hertz";
 }
 
 WheelsetState RollingState(const WheelsetTrackGeometry& g, const WheelsetPose& pose, double speed) {

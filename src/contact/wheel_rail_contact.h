@@ -14,14 +14,24 @@
 #include "contact/contact_geometry.h"
 #include "contact/creep.h"
 #include "contact/hertz.h"
+#include "contact/kik_piotrowski.h"
 
 namespace ferro::contact {
+
+/// The normal contact law: Hertz's ellipse of the local curvatures (hertz.h), or the
+/// non-elliptic Kik–Piotrowski patch of the profiles' interpenetration (kik_piotrowski.h), whose
+/// force acts at its pressure centre.
+enum class NormalModel { kHertz, kKikPiotrowski };
+/// "hertz", "kik_piotrowski".
+const char* ToString(NormalModel model);
 
 /// Everything of the contact model that is not geometry.
 struct ContactModelParameters {
   ElasticMaterial wheel_material{};
   ElasticMaterial rail_material{};
   NormalForceParameters normal{};
+  NormalModel normal_model{NormalModel::kHertz};
+  KikPiotrowskiParameters kik_piotrowski{};
   CreepModel creep_model{CreepModel::kFastsim};
   double friction{0.3};  ///< μ (μ0 for Polach), ≥ 0
   PolachParameters polach{};
@@ -49,7 +59,12 @@ struct ContactForces {
   ContactPoint point{};
   double penetration{0.0};       ///< δ, m
   double penetration_rate{0.0};  ///< δ̇, m/s
-  double a{0.0}, b{0.0};         ///< semi-axes (rolling, lateral), m
+  double a{0.0}, b{0.0};         ///< semi-axes (rolling, lateral), m (Kik–Piotrowski: the equivalent ellipse)
+  double area{0.0};              ///< patch area, m²
+  double max_pressure{0.0};      ///< peak normal pressure, Pa
+  /// Lateral position of the load resultant along Cy of the search's (deepest) point, m: 0 for
+  /// Hertz; for Kik–Piotrowski `point` has been moved there.
+  double pressure_centre{0.0};
   double normal_force{0.0};      ///< N, ≥ 0
   double xi_x{0.0}, xi_y{0.0}, phi{0.0};
   CreepForce creep{};            ///< in C, on the wheel

@@ -4,6 +4,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include <string>
+
+#include "contact/profile_reader.h"
 #include "contact/standard_profiles.h"
 #include "contact/wheel_rail_contact.h"
 
@@ -18,6 +21,22 @@ inline contact::WheelsetTrackGeometry S1002On60E1At1To40() {
   s.rail_inclination = std::atan(1.0 / 40.0);
   Diagnostics d;
   return contact::WheelsetTrackGeometry::Build(s, &d);
+}
+
+/// The Manchester set-up with the benchmark's own SIMPACK profiles (data/profiles/, the rail
+/// already inclined 1:40), default gauge and back-to-back; reading problems go to `diagnostics`
+/// (and the geometry is then not ok()).
+inline contact::WheelsetTrackGeometry ManchesterSimpackGeometry(Diagnostics* diagnostics) {
+  const std::string dir = std::string(FERRO_SOURCE_DIR) + "/data/profiles/";
+  contact::ProfileReadOptions wheel_options, rail_options;
+  rail_options.kind = contact::ProfileKind::kRail;
+  const auto w = contact::ReadProfileFile(dir + "MBench_S1002_v3.prw", wheel_options, diagnostics);
+  const auto r = contact::ReadProfileFile(dir + "MBench_UIC60_v3.prr", rail_options, diagnostics);
+  if (!w || !r) return {};
+  contact::WheelsetTrackSetup s;
+  s.wheel = {*w, *w};
+  s.rail = {*r, *r};
+  return contact::WheelsetTrackGeometry::Build(s, diagnostics);
 }
 
 /// Sweeps the left wheel laterally from 1e-6·k_from to 1e-6·k_to m in 1 µm steps, at each

@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <new>
+#include <utility>
 
 #include <gtest/gtest.h>
 
@@ -133,9 +134,14 @@ TEST(LoadedContact, EachWheelCarriesItsLoadAndCreepOpposesSlip) {
 
 TEST(WheelForces, CompleteEvaluationDoesNotAllocate) {
   const auto g = test::S1002On60E1At1To40();
-  for (CreepModel model : {CreepModel::kKalkerLinear, CreepModel::kShenHedrickElkins, CreepModel::kPolach,
-                           CreepModel::kFastsim}) {
+  // Every creep law with Hertz, and FASTSIM / Polach with the Kik–Piotrowski patch (fixed arrays).
+  const std::pair<NormalModel, CreepModel> models[] = {
+      {NormalModel::kHertz, CreepModel::kKalkerLinear},  {NormalModel::kHertz, CreepModel::kShenHedrickElkins},
+      {NormalModel::kHertz, CreepModel::kPolach},        {NormalModel::kHertz, CreepModel::kFastsim},
+      {NormalModel::kKikPiotrowski, CreepModel::kFastsim}, {NormalModel::kKikPiotrowski, CreepModel::kPolach}};
+  for (const auto& [normal, model] : models) {
     ContactModelParameters p;
+    p.normal_model = normal;
     p.creep_model = model;
     ContactSearchWorkspace ws;
     ContactMemory memory;
@@ -151,7 +157,7 @@ TEST(WheelForces, CompleteEvaluationDoesNotAllocate) {
       pose.yaw = 1e-5 * k;
       CalcWheelForces(g, p, Side::kLeft, RollingState(g, pose, 30.0), rail, &ws, &memory, &out);
     }
-    EXPECT_EQ(g_allocations - before, 0) << ToString(model);
+    EXPECT_EQ(g_allocations - before, 0) << ToString(normal) << " " << ToString(model);
     EXPECT_GT(out.count, 0);
   }
 }
@@ -159,17 +165,8 @@ TEST(WheelForces, CompleteEvaluationDoesNotAllocate) {
 TEST(LoadedContact, CentredManchesterWheelAgainstTheExactNormalLoad) {
   // [Shackleton & Iwnicki 2008]: exact (non-Hertzian) solution of the centred case FN ≈ 9997 N per
   // wheel (benchmark's own SIMPACK profiles). Our Hertz solution: the sum of the normal loads.
-  const std::string dir = std::string(FERRO_SOURCE_DIR) + "/data/profiles/";
   Diagnostics d;
-  ProfileReadOptions ow, orr;
-  orr.kind = ProfileKind::kRail;
-  WheelsetTrackSetup s;
-  const auto w = ReadProfileFile(dir + "MBench_S1002_v3.prw", ow, &d);
-  const auto r = ReadProfileFile(dir + "MBench_UIC60_v3.prr", orr, &d);
-  ASSERT_TRUE(w && r) << d.Format();
-  s.wheel = {*w, *w};
-  s.rail = {*r, *r};
-  const auto g = WheelsetTrackGeometry::Build(s, &d);
+  const auto g = test::ManchesterSimpackGeometry(&d);
   ASSERT_TRUE(g.ok()) << d.Format();
   ContactModelParameters p;
   p.wheel_material = p.rail_material = {2.0992e11, 0.28};
