@@ -111,6 +111,18 @@ void DeclareContact(Archive* a, contact::ContactModelParameters* p, bool* rail_m
   a->Number({.key = "min_impact_velocity", .value = &p->normal.min_impact_velocity, .noun = "a velocity",
              .unit = schema::SiUnit("m/s"), .range = schema::Above(0.0),
              .doc = "floor of δ̇⁻ (a rolling contact never impacts: with 0.01 m/s a contact that appears at a creeping approach speed gets an unbounded damping coefficient; docs/cosim.md §2)"});
+  schema::Choice<contact::NormalModel>(
+      a, "normal_model", &p->normal_model,
+      {{"hertz", contact::NormalModel::kHertz}, {"kik_piotrowski", contact::NormalModel::kKikPiotrowski}},
+      "the normal contact law: Hertz's ellipse at the deepest point, or the non-elliptic Kik–Piotrowski patch of the profiles' interpenetration, loaded at its pressure centre (docs/contact.md §3a)");
+  a->Map({.key = "kik_piotrowski", .declare = [p](Archive* m) {
+            m->Number({.key = "epsilon", .value = &p->kik_piotrowski.epsilon, .noun = "a factor",
+                       .range = schema::AboveUpTo(0.0, 1.0),
+                       .doc = "virtual penetration ε δ that bounds the patch (0.55 after Piotrowski & Kik 2008; 0.5 is exact for a circular Hertz contact)"});
+            m->Integer({.key = "strips", .value = &p->kik_piotrowski.strips, .min = 4,
+                        .max = contact::kMaxKikPiotrowskiStrips, .doc = "strips across the patch"});
+          },
+          .doc = "parameters of normal_model kik_piotrowski"});
   schema::Choice<contact::CreepModel>(
       a, "creep_model", &p->creep_model,
       {{"kalker_linear", contact::CreepModel::kKalkerLinear}, {"shen_hedrick_elkins", contact::CreepModel::kShenHedrickElkins},

@@ -22,6 +22,8 @@
 ///   normal_damping: lankarani_nikravesh     # none | lankarani_nikravesh | hunt_crossley | flores | gonthier
 ///   restitution: 0.9                        # (0, 1]
 ///   min_impact_velocity: 1.0                # m/s, > 0
+///   normal_model: hertz                     # hertz | kik_piotrowski
+///   kik_piotrowski: {epsilon: 0.55, strips: 48}
 ///   creep_model: fastsim                    # kalker_linear | shen_hedrick_elkins | polach | fastsim
 ///   friction: 0.3                           # ≥ 0
 ///   polach: {k_a: 1, k_s: 0.4, A: 0.4, B: 0.6, spin: true}

@@ -77,7 +77,8 @@ ContactRunSummary RunContactSweep(const ContactCaseSpec& spec, const contact::Wh
   auto f = Open(out_dir, "contact_sweep.csv");
   f << Commented(FormatResolvedContactCase(spec));
   f << "step,y_mm,yaw_mrad,z_mm,roll_mrad,wheel,contact,y_wheel_mm,y_rail_mm,x_T_mm,y_T_mm,z_T_mm,contact_angle_deg,"
-       "rolling_radius_mm,penetration_mm,a_mm,b_mm,N,Fx,Fy,Mz,xi_x,xi_y,phi_per_m,fx_T,fy_T,fz_T\n";
+       "rolling_radius_mm,penetration_mm,a_mm,b_mm,N,Fx,Fy,Mz,xi_x,xi_y,phi_per_m,fx_T,fy_T,fz_T,area_mm2,p_max_MPa,"
+       "pressure_centre_mm\n";
   contact::ContactSearchWorkspace ws;
   std::string table = "  step   y [mm]  yaw [mrad] | left: angle [deg]  r [mm]   N [kN] | right: angle [deg]  r [mm]   N [kN]\n";
   for (size_t k = 0; k < ys.size(); ++k) {
@@ -101,11 +102,12 @@ ContactRunSummary RunContactSweep(const ContactCaseSpec& spec, const contact::Wh
         const Vec3 p = 0.5 * (pt.p_TCw + pt.p_TCr);
         f << fmt::format(
             "{},{:.4f},{:.4f},{:.6f},{:.6f},{},{},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.5f},{:.6f},{:.4f},{:.4f},{:.3f},"
-            "{:.3f},{:.3f},{:.5f},{:.6e},{:.6e},{:.6e},{:.3f},{:.3f},{:.3f}\n",
+            "{:.3f},{:.3f},{:.5f},{:.6e},{:.6e},{:.6e},{:.3f},{:.3f},{:.3f},{:.4f},{:.3f},{:.4f}\n",
             k, ys[k] * 1e3, yaw * 1e3, pose.z * 1e3, pose.roll * 1e3, i == 0 ? "left" : "right", c, pt.y_wheel * 1e3,
             pt.y_rail * 1e3, p.x() * 1e3, p.y() * 1e3, p.z() * 1e3, pt.contact_angle * kRadToDeg, pt.rolling_radius * 1e3,
             cf.penetration * 1e3, cf.a * 1e3, cf.b * 1e3, cf.normal_force, cf.creep.fx, cf.creep.fy, cf.creep.mz,
-            cf.xi_x, cf.xi_y, cf.phi, cf.f_T.x(), cf.f_T.y(), cf.f_T.z());
+            cf.xi_x, cf.xi_y, cf.phi, cf.f_T.x(), cf.f_T.y(), cf.f_T.z(), cf.area * 1e6, cf.max_pressure * 1e-6,
+            cf.pressure_centre * 1e3);
         ++summary.contacts;
       }
       const auto& main = wf.contacts[0];

@@ -6,9 +6,11 @@
 /// contact_sweep.csv   one row per sweep step, wheel and contact (with penetration):
 ///   step, y_mm, yaw_mrad, z_mm, roll_mrad, wheel, contact, y_wheel_mm, y_rail_mm, x_T_mm, y_T_mm, z_T_mm,
 ///   contact_angle_deg, rolling_radius_mm, penetration_mm, a_mm, b_mm, N, Fx, Fy, Mz,
-///   xi_x, xi_y, phi_per_m, fx_T, fy_T, fz_T
+///   xi_x, xi_y, phi_per_m, fx_T, fy_T, fz_T, area_mm2, p_max_MPa, pressure_centre_mm
 ///   (y_wheel/y_rail: lateral coordinate in the wheel/rail profile frame P; x_T, y_T, z_T: contact
-///   point in the track frame, x_T > 0 ahead of the axle; N, Fx, Fy in N on the wheel in the contact frame C; Mz in N m.)
+///   point in the track frame, x_T > 0 ahead of the axle; N, Fx, Fy in N on the wheel in the contact frame C; Mz in N m;
+///   area, peak pressure and the pressure centre's lateral offset along Cy from the deepest point of
+///   the patch: for normal_model kik_piotrowski the contact point columns are at the pressure centre.)
 /// rolling_radius_difference.csv   y_mm, delta_r_mm, r_left_mm, r_right_mm, y_wheel_left_mm,
 ///   y_wheel_right_mm, y_rail_left_mm, y_rail_right_mm (rigid contact, zero yaw)
 /// profiles.csv    curve, y_mm, z_mm: wheel and rail profiles in T with the wheelset centred

@@ -91,6 +91,28 @@ TEST(ContactCaseFile, BadEnumAndNumberCiteTheirLine) {
       << m;
 }
 
+TEST(ContactCaseFile, NormalModelAndItsParametersAreReadAndChecked) {
+  Diagnostics d;
+  const ContactCaseSpec s = ParseContactCase(
+      Case("  normal_model: kik_piotrowski\n  kik_piotrowski: {epsilon: 0.5, strips: 24}\n"), "case.yaml", Profiles(), {},
+      &d);
+  ASSERT_FALSE(d.has_errors()) << d.Format();
+  EXPECT_EQ(s.parameters.normal_model, contact::NormalModel::kKikPiotrowski);
+  EXPECT_DOUBLE_EQ(s.parameters.kik_piotrowski.epsilon, 0.5);
+  EXPECT_EQ(s.parameters.kik_piotrowski.strips, 24);
+  Diagnostics bad;
+  ParseContactCase(Case("  normal_model: herz\n  kik_piotrowski: {epsilon: 0, strips: 200}\n"), "case.yaml", Profiles(),
+                   {}, &bad);
+  const std::string m = bad.Format();
+  EXPECT_NE(m.find("case.yaml:11:17: error: contact.normal_model: expected one of {hertz, kik_piotrowski}, got 'herz'"),
+            std::string::npos)
+      << m;
+  EXPECT_NE(m.find("case.yaml:12:29: error: contact.kik_piotrowski.epsilon: expected a factor within (0, 1], got '0'"),
+            std::string::npos)
+      << m;
+  EXPECT_NE(m.find("contact.kik_piotrowski.strips"), std::string::npos) << m;
+}
+
 TEST(ContactCaseFile, MissingProfileFileIsReportedAtItsKey) {
   Diagnostics d;
   ParseContactCase(Case(), "case.yaml", "/no/such/dir", {}, &d);
