@@ -1,5 +1,5 @@
 // Wheel–rail contact speed: one wheel's complete contact evaluation (search with warm
-// start, Hertz normal force, FASTSIM / Kalker creep forces) on the Manchester set-up, and a
+// start, Hertz or Kik–Piotrowski normal force, FASTSIM / Kalker creep forces) on the Manchester set-up, and a
 // sweep of 1000 wheelset positions (rigid contact of both wheels); the nine EN 15302 Annex E
 // conicity cases of examples/contact-en15302 as `ferro conicity` computes them.
 //
@@ -32,10 +32,8 @@ const WheelsetTrackGeometry& Geometry() {
 }
 
 /* A slowly moving wheelset (dynamics-like: the pose changes a little per step). */
-void BM_OneWheelCompleteContact(benchmark::State& state) {
+void RunOneWheel(benchmark::State& state, const ContactModelParameters& p) {
   const auto& g = Geometry();
-  ContactModelParameters p;
-  p.creep_model = static_cast<CreepModel>(state.range(0));
   ContactSearchWorkspace ws;
   ContactMemory memory;
   WheelForces out;
@@ -54,7 +52,23 @@ void BM_OneWheelCompleteContact(benchmark::State& state) {
   }
   state.SetLabel(ToString(p.creep_model));
 }
+
+void BM_OneWheelCompleteContact(benchmark::State& state) {
+  ContactModelParameters p;
+  p.creep_model = static_cast<CreepModel>(state.range(0));
+  RunOneWheel(state, p);
+}
 BENCHMARK(BM_OneWheelCompleteContact)->Arg(0)->Arg(1)->Arg(2)->Arg(3)->Unit(benchmark::kMicrosecond);
+
+/* The same wheel with the Kik–Piotrowski normal model (gap sampling, patch, pressure centre) and
+ * strip-wise FASTSIM on its patch (Arg 3) or Polach on the equivalent ellipse (Arg 2). */
+void BM_OneWheelCompleteContactKikPiotrowski(benchmark::State& state) {
+  ContactModelParameters p;
+  p.normal_model = NormalModel::kKikPiotrowski;
+  p.creep_model = static_cast<CreepModel>(state.range(0));
+  RunOneWheel(state, p);
+}
+BENCHMARK(BM_OneWheelCompleteContactKikPiotrowski)->Arg(3)->Arg(2)->Unit(benchmark::kMicrosecond);
 
 void BM_OneWheelContactSearchOnly(benchmark::State& state) {
   const auto& g = Geometry();

@@ -56,7 +56,7 @@ class CrossSection {
     out.radius = rho;
     // Circumferential curvature of the surface of revolution, cos γ_w / ρ (γ_w: the profile
     // normal against the radial direction); the rail is straight along x.
-    out.A = 0.5 * std::abs(q.dy) / std::hypot(q.dy, q.dz) / rho;
+    out.A = 0.5 * std::abs(q.dy) / std::sqrt(q.dy * q.dy + q.dz * q.dz) / rho;
     double s = *s_r;
     for (int it = 0; it < 8; ++it) {
       const ProfileSample r = rail_.Eval(s);
@@ -129,6 +129,32 @@ int Walk(const CrossSection& x, const ContactPoint& c, double g0, double eta_sig
   }
   *truncated = true;
   return kSideSamples;
+}
+
+/* Nodes of ∫_0^{π/2} f(sin t) cos² t dt in u, t = (π/2)u² (midpoint rule in u): sin t and the
+ * weight cos² t · π u/n. Computed once (static, no allocation). */
+struct QuadratureNode {
+  double sin_t{0.0}, weight{0.0};
+};
+template <int kNodes>
+std::array<QuadratureNode, kNodes> MakeQuadrature() {
+  std::array<QuadratureNode, kNodes> nodes{};
+  for (int k = 0; k < kNodes; ++k) {
+    const double u = (k + 0.5) / kNodes, t = 0.5 * kPi * u * u, c = std::cos(t);
+    nodes[k] = {std::sin(t), c * c * kPi * u / kNodes};
+  }
+  return nodes;
+}
+
+/* ∫_lo^hi dη/√(x² + η²) = asinh(hi/x) − asinh(lo/x) for x > 0, with one logarithm: ln of the
+ * ratio of (|t| + √(t² + x²)) when lo and hi have one sign, of their product over x² when the
+ * interval contains 0 (both forms free of cancellation). */
+double LateralKernel(double lo, double hi, double x) {
+  const double x2 = x * x;
+  const double up = std::abs(hi) + std::sqrt(hi * hi + x2), down = std::abs(lo) + std::sqrt(lo * lo + x2);
+  if (lo >= 0.0) return std::log(up / down);
+  if (hi <= 0.0) return std::log(down / up);
+  return std::log(up * down / x2);
 }
 
 }  // namespace
@@ -239,7 +265,8 @@ void CalcKikPiotrowskiPatch(const LateralGap& gap, double delta, double E_star, 
   // integrate the lateral 1/r exactly over the strip (asinh), far strips take the strip's centre
   // line; along x, x = x_L sin t with t = (π/2)u² clusters the nodes where r is smallest (it
   // removes the logarithmic singularity of the strip through the deepest point).
-  constexpr int kNearNodes = 32, kFarNodes = 16;
+  static const std::array<QuadratureNode, 32> near_nodes = MakeQuadrature<32>();
+  static const std::array<QuadratureNode, 16> far_nodes = MakeQuadrature<16>();
   constexpr double kNearStrips = 4.0;
   double S1 = 0.0, S2 = 0.0, area = 0.0, moment = 0.0, L_max = 0.0;
   for (int j = 0; j < n; ++j) {
@@ -256,15 +283,12 @@ void CalcKikPiotrowskiPatch(const LateralGap& gap, double delta, double E_star, 
     const double d = out->eta[j];
     double integral = 0.0;  // ∫_strip ∫ √(1 − x²/L²)/r dx dη over x > 0
     if (std::abs(d) < kNearStrips * w) {
-      for (int k = 0; k < kNearNodes; ++k) {
-        const double u = (k + 0.5) / kNearNodes, t = 0.5 * kPi * u * u, x = L * std::sin(t), c = std::cos(t);
-        const double K = std::asinh((d + 0.5 * w) / x) - std::asinh((d - 0.5 * w) / x);
-        integral += L * c * c * K * kPi * u / kNearNodes;
-      }
+      for (const QuadratureNode& q : near_nodes)
+        integral += L * q.weight * LateralKernel(d - 0.5 * w, d + 0.5 * w, L * q.sin_t);
     } else {
-      for (int k = 0; k < kFarNodes; ++k) {
-        const double u = (k + 0.5) / kFarNodes, t = 0.5 * kPi * u * u, x = L * std::sin(t), c = std::cos(t);
-        integral += L * c * c * w / std::sqrt(x * x + d * d) * kPi * u / kFarNodes;
+      for (const QuadratureNode& q : far_nodes) {
+        const double x = L * q.sin_t;
+        integral += L * q.weight * w / std::sqrt(x * x + d * d);
       }
     }
     S2 += amp * 2.0 * integral;
