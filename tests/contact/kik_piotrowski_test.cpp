@@ -138,8 +138,9 @@ TEST(KikPiotrowski, ElongatedFlangeLikeEllipseShowsTheMethodsAspectBias) {
 
 TEST(KikPiotrowski, PressureCentreOfAnAsymmetricGapLiesOnItsFlatterSide) {
   // A gap flatter for η > 0 (B/4) than for η < 0: the patch reaches 2× further to the flat side
-  // and the load resultant lies there, not at the deepest point η = 0: between 0.1 (b₊ − b₋) and
-  // b₊ − b₋ (two half-patches of one peak: (4/(3π)) (b₊² − b₋²)/(b₊ + b₋) ≈ 0.42 (b₊ − b₋)).
+  // and the load resultant lies there, not at the deepest point η = 0. Closed form: on each half
+  // x_L and the amplitude are both ∝ √(1 − η²/b²), so the load per unit η is ∝ 1 − η²/b², its
+  // half's centroid ±3b/8 and its weight ∝ b: η_c = (3/8)(b₊² − b₋²)/(b₊ + b₋) = (3/8)(b₊ − b₋).
   LateralGap gap = QuadraticGap(1.0, 1.0, 50e-6, 191);
   const double B = 8.0, A = 1.0 / 0.92;
   for (int k = 0; k < gap.count; ++k) {
@@ -156,8 +157,8 @@ TEST(KikPiotrowski, PressureCentreOfAnAsymmetricGapLiesOnItsFlatterSide) {
   EXPECT_NEAR(patch.eta_max, b_plus, kSampling * b_plus);
   std::printf("asymmetric gap: edges %.4f, %.4f mm, pressure centre %.4f mm\n", patch.eta_min * 1e3,
               patch.eta_max * 1e3, patch.pressure_centre * 1e3);
-  EXPECT_GT(patch.pressure_centre, 0.1 * (b_plus - b_minus));
-  EXPECT_LT(patch.pressure_centre, b_plus - b_minus);
+  constexpr double kStrips = 5e-3;  // 48 midpoint strips over the two √ edges
+  EXPECT_NEAR(patch.pressure_centre, 0.375 * (b_plus - b_minus), kStrips * b_plus * test::TolScale());
 }
 
 TEST(KikPiotrowski, FastsimOnAHertzPatchMatchesTheEllipticFastsim) {
