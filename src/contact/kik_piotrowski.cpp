@@ -15,8 +15,6 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr int kSideSamples = (kMaxGapSamples - 1) / 2;
 /* Newton on the rail parameter under a wheel sample: converged below this lateral miss, m. */
 constexpr double kRailProjectionTolerance = 1e-10;
-/* A fall of the gap below this, m, marks a ridge (rounding of the projections stays far below). */
-constexpr double kRidgeTolerance = 1e-9;
 
 /* One sample of the two surfaces at a wheel profile parameter. */
 struct Sample {
@@ -107,8 +105,7 @@ void Store(const Sample& s, int k, LateralGap* out) {
 int Walk(const CrossSection& x, const ContactPoint& c, double g0, double eta_sign, int dir, double step, double reach,
          std::array<Sample, kSideSamples>* side, bool* truncated) {
   double s_r = c.s_r;
-  double previous_gap = g0, previous_eta = 0.0;
-  bool past_ridge = false;
+  double previous_eta = 0.0;
   for (int k = 0; k < kSideSamples; ++k) {
     const double s_w = c.s_w + dir * (k + 1) * step;
     if (s_w < 0.0 || s_w > x.wheel_length()) {
@@ -122,9 +119,7 @@ int Walk(const CrossSection& x, const ContactPoint& c, double g0, double eta_sig
       return k;
     }
     (*side)[k] = s;
-    if (s.gap - g0 > reach || past_ridge) return k + 1;
-    past_ridge = s.gap < previous_gap - kRidgeTolerance;  // one sample beyond the ridge is kept for the edge
-    previous_gap = s.gap;
+    if (s.gap - g0 > reach) return k + 1;
     previous_eta = s.eta;
   }
   *truncated = true;
@@ -177,11 +172,13 @@ void CalcLateralGap(const WheelsetTrackGeometry& g, Side side, const Eigen::Isom
   double s_r = c.s_r;
   const Sample centre = x.At(c.s_w, &s_r);
   // The step along the wheel profile: about 24 samples over the zone's half-width, estimated from
-  // the Hertzian B or the zone the search measured; refined or coarsened once below.
+  // the Hertzian B or the zone the search measured. It varies continuously with the contact, and
+  // so do the samples and the patch (a vehicle integrator's steps need that); only a zone wider
+  // than the samples reach coarsens it once, below.
   const double B = 0.5 * (c.kappa_wy + c.kappa_ry);
-  double half_width = B > 1.0 ? std::sqrt(reach / B) : 10e-3;
+  double half_width = B > 1.0 ? std::sqrt(reach / B) : std::sqrt(reach);
   if (c.zone_half_width > 0.0) half_width = std::min(half_width, std::max(c.zone_half_width, 0.2e-3));
-  double step = std::clamp(half_width / 24.0, 2e-6, 0.5e-3);
+  double step = std::clamp(half_width / 24.0, 2e-6, 0.25e-3);
   // Orientation of η along s_w (so that the samples can be stored by increasing η).
   double s_probe = c.s_r;
   const Sample probe = x.At(std::min(c.s_w + 1e-6, x.wheel_length()), &s_probe);
@@ -189,19 +186,13 @@ void CalcLateralGap(const WheelsetTrackGeometry& g, Side side, const Eigen::Isom
   std::array<Sample, kSideSamples> minus{}, plus{};
   int n_minus = 0, n_plus = 0;
   bool truncated = false;
-  for (int attempt = 0; attempt < 3; ++attempt) {
+  for (int attempt = 0; attempt < 2; ++attempt) {
     bool cut_minus = false, cut_plus = false;
     n_minus = Walk(x, c, centre.gap, eta_sign, -1, step, reach, &minus, &cut_minus);
     n_plus = Walk(x, c, centre.gap, eta_sign, +1, step, reach, &plus, &cut_plus);
     truncated = cut_minus || cut_plus;
-    const bool limit = n_minus == kSideSamples || n_plus == kSideSamples;
-    if (limit && step < 0.5e-3) {
-      step *= 3.0;  // the zone is wider than estimated
-    } else if (!truncated && std::min(n_minus, n_plus) < 12 && step > 2e-6) {
-      step /= 3.0;  // too few samples across the zone
-    } else {
-      break;
-    }
+    if (n_minus < kSideSamples && n_plus < kSideSamples) break;
+    step *= 4.0;  // the zone is wider than estimated
   }
   // Assemble by increasing η.
   std::array<Sample, kSideSamples>& low = eta_sign > 0.0 ? minus : plus;
@@ -231,8 +222,8 @@ void CalcKikPiotrowskiPatch(const LateralGap& gap, double delta, double E_star, 
   const int c0 = gap.centre;
   const double g0 = gap.gap[c0], reach = p.epsilon * delta;
   const auto h = [&](int k) { return reach - (gap.gap[k] - g0); };
-  // The zone's edges: where h falls to zero (linear between samples), or the ridge towards a
-  // neighbouring contact (g stops rising), or the last sample (truncated).
+  // The zone's edges: where h falls to zero (linear between samples), or the last sample
+  // (truncated). A ridge towards a shallower minimum does not end it: the valley is one patch.
   const auto edge = [&](int dir) {
     int k = c0;
     while (true) {
@@ -245,7 +236,6 @@ void CalcKikPiotrowskiPatch(const LateralGap& gap, double delta, double E_star, 
         const double t = h(k) / (h(k) - h(next));
         return gap.eta[k] + t * (gap.eta[next] - gap.eta[k]);
       }
-      if (gap.gap[next] < gap.gap[k] - kRidgeTolerance) return gap.eta[k];
       k = next;
     }
   };

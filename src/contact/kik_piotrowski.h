@@ -22,8 +22,9 @@
 /// a circle's patch is 2ε × Hertz's area and its peak 1/(2ε) × Hertz's, N(δ) still Hertz's (κ).
 /// The force acts at the pressure centre, along the rail normal there, not at the deepest point.
 /// What it does not do: no influence-coefficient solution (the pressure shape is assumed); the
-/// plane x = 0 only (the relative yaw of the profiles is neglected); each contact point of the
-/// search gets its own patch, cut at the ridge towards a neighbour in the same valley.
+/// plane x = 0 only (the relative yaw of the profiles is neglected); every contact point of the
+/// search gets its own patch over its whole virtual region, not cut at a ridge towards another
+/// point of the same valley (the two split the valley's depth, wheel_rail_contact.cpp).
 /// Failure modes: a patch wider than the sampled range is truncated and flagged `truncated`.
 
 #include <array>
@@ -79,7 +80,7 @@ struct KikPiotrowskiPatch {
 /// Samples the separation across contact `c` of wheel `side` for the wheelset pose X_TS and rail
 /// pose X_TR (the rail surface is found under each wheel sample by Newton along Cy). The walk
 /// along the wheel profile goes out from the point until the separation above g(0) exceeds
-/// `reach` (m, > 0) or a ridge (a local maximum of g towards a neighbouring contact) is passed.
+/// `reach` (m, > 0), the profile ends or the sample limit is reached (`truncated`).
 void CalcLateralGap(const WheelsetTrackGeometry& g, Side side, const Eigen::Isometry3d& X_TS,
                     const Eigen::Isometry3d& X_TR, const ContactPoint& c, double reach, LateralGap* out);
 

@@ -58,7 +58,9 @@ void CalcForcesAtContacts(const WheelsetTrackGeometry& g, const ContactModelPara
     const bool kik_piotrowski = p.normal_model == NormalModel::kKikPiotrowski;
     KikPiotrowskiPatch patch;
     if (kik_piotrowski) {
-      // The patch of the profiles' virtual interpenetration; the force acts at its pressure centre.
+      // The patch of the profiles' virtual interpenetration; the force acts at its pressure
+      // centre. Two points of one valley split its depth as for Hertz (docs/contact.md §2), and
+      // each patch spans its own virtual region: continuous as a point is born or swaps.
       LateralGap gap;
       CalcLateralGap(g, side, ws_state.X_TS, rail.X_TR, c, p.kik_piotrowski.epsilon * cf.penetration, &gap);
       CalcKikPiotrowskiPatch(gap, cf.penetration, E_star, p.kik_piotrowski, &patch);

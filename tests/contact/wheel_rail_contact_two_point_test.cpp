@@ -3,6 +3,7 @@
 // the two swap order.
 
 #include <cmath>
+#include <cstdio>
 
 #include <gtest/gtest.h>
 
@@ -21,27 +22,33 @@ TEST(WheelForces, NormalForceIsContinuousWhereASecondContactAppearsOrSwaps) {
   // there (the two minima have Hertz constants a factor 2 apart); with the shared-depth rule the
   // largest step is where the 1 mm scan first resolves a shallow minimum: measured 828 N
   // (1.3 % of the 62 kN there). Tolerance: 3 % of the largest load.
+  // The same for the Kik–Piotrowski patches (each point's patch spans its own virtual region).
   const auto g = test::S1002On60E1At1To40();
-  ContactModelParameters p;
-  p.normal.law = NormalDampingLaw::kNone;
-  double previous = -1.0, worst = 0.0, worst_y = 0.0, n_max = 0.0;
-  int two_point = 0, untouched = 0;
-  test::SweepPressedLeftWheel(g, p, -2000, 6000, 80e-6, [&](double y, int candidates, const WheelForces& out) {
-    if (candidates == 0) ++untouched;
-    double n = 0.0;
-    for (int c = 0; c < out.count; ++c) n += out.contacts[c].normal_force;
-    if (out.count >= 2) ++two_point;
-    if (previous > 0.0 && std::abs(n - previous) > worst) {
-      worst = std::abs(n - previous);
-      worst_y = y;
-    }
-    previous = n;
-    n_max = std::max(n_max, n);
-  });
-  EXPECT_EQ(untouched, 0);
-  EXPECT_GT(two_point, 1000) << "the sweep must cross the two-point zones";
-  EXPECT_LT(worst, 0.03 * n_max * test::TolScale()) << "largest step " << worst << " N at y = " << worst_y
-                                                       << " m, largest load " << n_max << " N";
+  for (NormalModel model : {NormalModel::kHertz, NormalModel::kKikPiotrowski}) {
+    ContactModelParameters p;
+    p.normal.law = NormalDampingLaw::kNone;
+    p.normal_model = model;
+    double previous = -1.0, worst = 0.0, worst_y = 0.0, n_max = 0.0;
+    int two_point = 0, untouched = 0;
+    test::SweepPressedLeftWheel(g, p, -2000, 6000, 80e-6, [&](double y, int candidates, const WheelForces& out) {
+      if (candidates == 0) ++untouched;
+      double n = 0.0;
+      for (int c = 0; c < out.count; ++c) n += out.contacts[c].normal_force;
+      if (out.count >= 2) ++two_point;
+      if (previous > 0.0 && std::abs(n - previous) > worst) {
+        worst = std::abs(n - previous);
+        worst_y = y;
+      }
+      previous = n;
+      n_max = std::max(n_max, n);
+    });
+    std::printf("%s: largest step %.0f N at y = %.4f mm, largest load %.0f N, %d two-point positions\n",
+                ToString(model), worst, worst_y * 1e3, n_max, two_point);
+    EXPECT_EQ(untouched, 0);
+    EXPECT_GT(two_point, 1000) << "the sweep must cross the two-point zones";
+    EXPECT_LT(worst, 0.03 * n_max * test::TolScale()) << ToString(model) << ": largest step " << worst
+                                                         << " N at y = " << worst_y << " m, largest load " << n_max << " N";
+  }
 }
 
 }  // namespace
