@@ -3,12 +3,15 @@
 // outputs of the shipped Manchester example. Runs the built program (skipped if it has not
 // been built: the lead should add `add_dependencies(io_contact_cli_test ferro)`).
 
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -114,6 +117,46 @@ TEST_F(ContactCli, ManchesterSweepWritesEveryStepAndWheel) {
   const RunResult c = RunFerro("conicity " + Manchester() + " --out " + out.string() + " --no-plots");
   ASSERT_EQ(c.exit_code, 0) << c.output;
   EXPECT_TRUE(fs::exists(out / "conicity.csv"));
+}
+
+TEST_F(ContactCli, KikPiotrowskiSweepReportsItsPatch) {
+  // `--set contact.normal_model=kik_piotrowski` on the SIMPACK case: every row has a patch
+  // (area, peak pressure) and the centred step's left peak lies within 15 % of CONTACT's 338.3 MPa
+  // (docs/validation.md, Kik–Piotrowski: the method's ε bias); some pressure centres are off the
+  // deepest point.
+  const fs::path out = fs::temp_directory_path() / "ferro_contact_cli_a22_kp";
+  fs::remove_all(out);
+  const std::string simpack = std::string(FERRO_EXAMPLES_DIR) + "/contact-manchester-a22/case_simpack.yaml";
+  const RunResult r = RunFerro("contact " + simpack + " --out " + out.string() +
+                               " --no-plots --set contact.normal_model=kik_piotrowski");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  std::ifstream csv(out / "contact_sweep.csv");
+  std::string line;
+  std::vector<std::string> header;
+  double centred_left_peak = 0.0, largest_offset = 0.0;
+  int rows = 0;
+  while (std::getline(csv, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    std::vector<std::string> cells;
+    std::stringstream ss(line);
+    for (std::string cell; std::getline(ss, cell, ',');) cells.push_back(cell);
+    if (header.empty()) {
+      header = cells;
+      continue;
+    }
+    const auto column = [&](const char* name) {
+      const auto it = std::find(header.begin(), header.end(), name);
+      return it == header.end() ? std::string() : cells[static_cast<size_t>(it - header.begin())];
+    };
+    ++rows;
+    EXPECT_GT(std::stod(column("area_mm2")), 0.0) << line;
+    if (column("step") == "0" && column("wheel") == "left")
+      centred_left_peak = std::max(centred_left_peak, std::stod(column("p_max_MPa")));
+    largest_offset = std::max(largest_offset, std::abs(std::stod(column("pressure_centre_mm"))));
+  }
+  EXPECT_GE(rows, 42);
+  EXPECT_NEAR(centred_left_peak / 338.3, 1.0, 0.15);
+  EXPECT_GT(largest_offset, 0.1);
 }
 
 }  // namespace
