@@ -12,6 +12,7 @@
 #include "contact/standard_profiles.h"
 #include "cosim/cosimulation.h"
 #include "multibody/mbs_system.h"
+#include "track/alignment.h"
 #include "track/track_spec.h"
 
 namespace ferro::cosim::test {
@@ -117,6 +118,28 @@ inline CoupledModel FreeWheelsetModel(const contact::WheelsetTrackSetup& setup, 
   m.track_spec.geometry = track::MakeStraightTrackGeometry(length, 1.5, 0.0, 10.0);
   m.reference.emplace(m.track_spec.geometry, kRailAxisDepth);
   return m;
+}
+
+/* Puts `m` on a level left-hand curve: `straight` m, a clothoid of `transition` m into an arc
+   of radius R and length `arc` m (rails 1.5 m apart). Returns false with the diagnostics. */
+inline bool PutOnCurve(CoupledModel* m, double straight, double transition, double R, double arc, Diagnostics* d) {
+  track::AlignmentSpec a;
+  a.rail_distance = 1.5;
+  a.sample_spacing = 1.0;
+  track::HorizontalElementSpec first, clothoid, circle;
+  first.length = straight;
+  clothoid.kind = track::HorizontalElementSpec::Kind::kTransition;
+  clothoid.length = transition;
+  clothoid.has_start_radius = true;
+  clothoid.has_end_radius = true;
+  clothoid.end_radius = R;
+  circle.kind = track::HorizontalElementSpec::Kind::kArc;
+  circle.length = arc;
+  circle.radius = R;
+  a.horizontal = {first, clothoid, circle};
+  if (!track::MakeAlignmentTrackGeometry(a, &m->track_spec.geometry, d)) return false;
+  m->reference.emplace(m->track_spec.geometry, kRailAxisDepth);
+  return true;
 }
 
 /* Lateral displacement record of wheelset 0. */

@@ -49,23 +49,8 @@ TEST(FreeWheelset, ConicalWheelsetOnACurveTakesThePureRollingOffset) {
   // rolling-radius gradient λ_e at the offset (CalcRollingRadiusDifference).
   const double V = 5.0, R = 600.0;
   CoupledModel m = CentredConeWheelset(V, 40.0);
-  track::AlignmentSpec a;
-  a.rail_distance = 1.5;
-  a.sample_spacing = 1.0;
-  track::HorizontalElementSpec straight, clothoid, arc;
-  straight.length = 20.0;
-  clothoid.kind = track::HorizontalElementSpec::Kind::kTransition;
-  clothoid.length = 40.0;
-  clothoid.has_start_radius = true;
-  clothoid.has_end_radius = true;
-  clothoid.end_radius = R;
-  arc.kind = track::HorizontalElementSpec::Kind::kArc;
-  arc.length = 340.0;
-  arc.radius = R;
-  a.horizontal = {straight, clothoid, arc};
   Diagnostics d;
-  ASSERT_TRUE(track::MakeAlignmentTrackGeometry(a, &m.track_spec.geometry, &d)) << d.Format();
-  m.reference.emplace(m.track_spec.geometry, test::kRailAxisDepth);
+  ASSERT_TRUE(test::PutOnCurve(&m, 20.0, 40.0, R, 340.0, &d)) << d.Format();
   test::LateralRecorder rec;
   const RunOutcome out = RunInProcess(m, DefaultRunParameters(m.run), TrackFlexibility::kRigid, &rec);
   ASSERT_TRUE(out.completed) << out.failure;
