@@ -92,6 +92,29 @@ PreparedVehicle PrepareVehicle(const CoupledModel& m, const RunParameters& p) {
                         "use a longer track",
                         s_min, s_max, travel, 3.6 * p.speed, p.duration, ref.s_begin(), ref.s_end(), margin));
   }
+  // On a curve, a transition or a cant ramp the rigid placement leaves the wheelsets off the
+  // rails (a 21 m car in the clothoid of R = 600 m: 80 mm at its ends): then every body goes to
+  // the track frame at its own station start_s + x, keeping its lateral and vertical place and its
+  // orientation relative to that frame, as the car stands on the curved track; the statics below
+  // settle the suspension to it. (On a straight start the rigid placement is kept: the same bits.)
+  const Eigen::Isometry3d X_W0 = ref.FrameAt(run.start_s);
+  bool straight = true;
+  for (int b = 0; b < n; ++b) {
+    const double x = Position(m.vehicle_initial, b).x();
+    const Eigen::Isometry3d X_Wx = ref.FrameAt(run.start_s + x);
+    straight = straight && (X_Wx.translation() - X_W0 * Vec3(x, 0.0, 0.0)).norm() < 1e-9 &&
+               (X_Wx.linear() - X_W0.linear()).norm() < 1e-12;
+  }
+  if (!straight) {
+    for (int b = 0; b < n; ++b) {
+      const Vec3 p_file = Position(m.vehicle_initial, b);
+      Eigen::Isometry3d X_WB = ref.FrameAt(run.start_s + p_file.x());
+      X_WB.translate(Vec3(0.0, p.initial_lateral_offset, 0.0));
+      X_WB.rotate(Eigen::AngleAxisd(p.initial_yaw, Vec3::UnitZ()));
+      SetPose(&st, b, X_WB * Vec3(0.0, p_file.y(), p_file.z()), X_WB.linear() * Rotation(m.vehicle_initial, b));
+    }
+    if (m.vehicle.num_constraints() > 0) multibody::AssembleConfiguration(m.vehicle, &st);
+  }
   for (int b : m.wheelsets) {
     const double s = ref.Project(Position(st, b), run.start_s);
     const Eigen::Isometry3d X_WT = ref.FrameAt(s);
