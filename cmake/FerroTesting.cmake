@@ -12,7 +12,9 @@ function(ferro_add_test name)
   if(NOT ARG_LABELS)
     set(ARG_LABELS unit)
   endif()
-  # A list of labels must reach the test properties as one argument.
-  string(REPLACE ";" "\\;" _labels "${ARG_LABELS}")
+  # gtest_discover_tests (CMake 3.25) flattens a property's list into separate arguments, which
+  # kept only the first label; the labels are joined into one ("unit_validation"), which
+  # `ctest -L unit` and `ctest -L validation` (regular expressions) both select.
+  string(REPLACE ";" "_" _labels "${ARG_LABELS}")
   gtest_discover_tests(${name} PROPERTIES LABELS "${_labels}" DISCOVERY_TIMEOUT 60)
 endfunction()
