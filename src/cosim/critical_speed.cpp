@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <future>
+#include <optional>
+#include <utility>
 
 #include <fmt/format.h>
 
@@ -17,39 +20,115 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 /* A non-finite value counts as absent (summary.json writes it as null). */
 double FiniteOrNaN(double x) { return std::isfinite(x) ? x : kNaN; }
 
-}  // namespace
-
-CriticalSpeedSearch BisectCriticalSpeed(const CriticalSpeedSpec& spec, const CriticalSpeedProbe& run_at) {
+/* The arguments both bisections reject. */
+void CheckBisection(const CriticalSpeedSpec& spec, const CriticalSpeedProbe& run_at) {
   FERRO_THROW_UNLESS(spec.from > 0.0 && spec.to > spec.from && spec.resolution > 0.0,
                      fmt::format("critical speed search: expected 0 < from < to and resolution > 0, got from = {} m/s, "
                                  "to = {} m/s, resolution = {} m/s",
                                  spec.from, spec.to, spec.resolution));
   FERRO_THROW_UNLESS(static_cast<bool>(run_at), "critical speed search: no run function");
+}
+
+/* Where the straight line through the decay rates of the bracket's ends crosses zero, or NaN
+   without two finite rates of opposite sign (the speculative run's guess). */
+double DecayRateZero(const CriticalSpeedRun& lo, const CriticalSpeedRun& hi) {
+  const double a = lo.slowest_decay_rate, b = hi.slowest_decay_rate;
+  if (!std::isfinite(a) || !std::isfinite(b) || !(a > 0.0) || !(b < 0.0)) return kNaN;
+  return lo.speed + (hi.speed - lo.speed) * a / (a - b);
+}
+
+/* After the run at `from` (stable_from) and, if that was stable, the one at `to`: true when the
+   search ends there (unstable at from, or stable up to to), with its outcome in `s`. */
+template <class StableAtTo>
+bool EndsOutsideTheRange(const CriticalSpeedSpec& spec, bool stable_from, StableAtTo&& stable_at_to,
+                         CriticalSpeedSearch* s) {
+  if (!stable_from) {
+    s->outcome = CriticalSpeedOutcome::kUnstableAtFrom;
+    s->lowest_unstable = spec.from;
+    return true;
+  }
+  if (stable_at_to()) {
+    s->outcome = CriticalSpeedOutcome::kStableToTo;
+    s->highest_stable = spec.to;
+    return true;
+  }
+  return false;
+}
+
+/* The bracket found, [lo, hi]. */
+CriticalSpeedSearch Found(double lo, double hi, CriticalSpeedSearch* s) {
+  s->outcome = CriticalSpeedOutcome::kFound;
+  s->highest_stable = lo;
+  s->lowest_unstable = hi;
+  return std::move(*s);
+}
+
+}  // namespace
+
+CriticalSpeedSearch BisectCriticalSpeed(const CriticalSpeedSpec& spec, const CriticalSpeedProbe& run_at) {
+  CheckBisection(spec, run_at);
   CriticalSpeedSearch s;
   const auto stable_at = [&](double v) {
     s.runs.push_back(run_at(v));
     return s.runs.back().stable;
   };
   double lo = spec.from, hi = spec.to;
-  if (!stable_at(lo)) {
-    s.outcome = CriticalSpeedOutcome::kUnstableAtFrom;
-    s.lowest_unstable = lo;
-    return s;
-  }
-  if (stable_at(hi)) {
-    s.outcome = CriticalSpeedOutcome::kStableToTo;
-    s.highest_stable = hi;
-    return s;
-  }
+  if (EndsOutsideTheRange(spec, stable_at(lo), [&] { return stable_at(hi); }, &s)) return s;
   while (hi - lo > spec.resolution) {
     const double mid = 0.5 * (lo + hi);
     if (stable_at(mid)) lo = mid;
     else hi = mid;
   }
-  s.outcome = CriticalSpeedOutcome::kFound;
-  s.highest_stable = lo;
-  s.lowest_unstable = hi;
-  return s;
+  return Found(lo, hi, &s);
+}
+
+CriticalSpeedSearch BisectCriticalSpeedTwoAtATime(const CriticalSpeedSpec& spec, const CriticalSpeedProbe& run_at,
+                                                  const std::function<void(const CriticalSpeedRun&)>& on_run) {
+  CheckBisection(spec, run_at);
+  CriticalSpeedSearch s;
+  const auto accept = [&](CriticalSpeedRun r) {
+    if (on_run) on_run(r);
+    s.runs.push_back(std::move(r));
+    return s.runs.back().stable;
+  };
+  // Runs `second` on another thread while `first` runs on this one (the other thread is joined
+  // before an exception of this one leaves: std::async's future waits in its destructor).
+  const auto two_runs = [&](double first, double second) {
+    std::future<CriticalSpeedRun> other = std::async(std::launch::async, run_at, second);
+    CriticalSpeedRun a = run_at(first);
+    return std::make_pair(std::move(a), other.get());
+  };
+  double lo = spec.from, hi = spec.to;
+  auto [run_lo, run_hi] = two_runs(lo, hi);
+  if (EndsOutsideTheRange(spec, accept(run_lo), [&] { return accept(run_hi); }, &s)) return s;
+  // The speculative run of the last round, if any.
+  std::optional<CriticalSpeedRun> ahead;
+  while (hi - lo > spec.resolution) {
+    // The same floating-point operations as BisectCriticalSpeed: the speeds are bit-identical.
+    const double mid = 0.5 * (lo + hi);
+    CriticalSpeedRun run_mid;
+    std::optional<CriticalSpeedRun> guessed = std::exchange(ahead, std::nullopt);
+    if (guessed && guessed->speed == mid) {
+      run_mid = std::move(*guessed);
+    } else if (0.5 * (hi - lo) > spec.resolution) {
+      // Another halving follows this one: run its midpoint on the side the decay rates point to.
+      const double zero = DecayRateZero(run_lo, run_hi);
+      const double guess = std::isnan(zero) || zero > mid ? 0.5 * (mid + hi) : 0.5 * (lo + mid);
+      auto [m, g] = two_runs(mid, guess);
+      run_mid = std::move(m);
+      ahead = std::move(g);
+    } else {
+      run_mid = run_at(mid);
+    }
+    if (accept(run_mid)) {
+      lo = mid;
+      run_lo = s.runs.back();
+    } else {
+      hi = mid;
+      run_hi = s.runs.back();
+    }
+  }
+  return Found(lo, hi, &s);
 }
 
 RunParameters CriticalSpeedRunParameters(const CoupledModel& model, const CriticalSpeedSpec& spec, double speed) {
@@ -143,12 +222,16 @@ CriticalSpeedRun AssessCriticalSpeedRun(const RunParameters& parameters, const R
 
 CriticalSpeedSearch FindCriticalSpeed(const CoupledModel& model, TrackFlexibility track, const CriticalSpeedSpec& spec,
                                       const CriticalSpeedHooks& hooks) {
-  const CriticalSpeedProbe run_at = [&](double speed) {
+  const CriticalSpeedProbe judge_at = [&](double speed) {
     const RunParameters p = CriticalSpeedRunParameters(model, spec, speed);
     WheelsetLateralRecorder recorder(model, p);
     const RunOutcome outcome = hooks.run ? hooks.run(p, &recorder) : RunInProcess(model, p, track, &recorder);
     const std::vector<HuntingMetrics> hunting = AnalyseRecordedHunting(recorder, p);
-    CriticalSpeedRun r = AssessCriticalSpeedRun(p, outcome, hunting, spec);
+    return AssessCriticalSpeedRun(p, outcome, hunting, spec);
+  };
+  if (hooks.runs_at_a_time >= 2) return BisectCriticalSpeedTwoAtATime(spec, judge_at, hooks.on_run);
+  const CriticalSpeedProbe run_at = [&](double speed) {
+    CriticalSpeedRun r = judge_at(speed);
     if (hooks.on_run) hooks.on_run(r);
     return r;
   };

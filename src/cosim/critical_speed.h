@@ -76,6 +76,19 @@ using CriticalSpeedProbe = std::function<CriticalSpeedRun(double speed)>;
 /// @throws ferro::Error unless 0 < from < to and resolution > 0, or if run_at is empty.
 CriticalSpeedSearch BisectCriticalSpeed(const CriticalSpeedSpec& spec, const CriticalSpeedProbe& run_at);
 
+/// The same bisection with two runs at a time (two threads): the same runs in the same order, and
+/// the same result, as BisectCriticalSpeed. The first two (`from` and `to`) run together; each
+/// later midpoint runs beside a speculative run at the midpoint that follows it on the side where
+/// the straight line through the decay rates of the bracket's ends puts V_c (the upper one when
+/// the rates are absent). A right guess saves a run's time; a wrong one costs nothing but the idle
+/// core. Speculative runs the search turns out not to need are left out of the result and never
+/// reach `on_run`. `run_at` must be safe to call from two threads at once (RunInProcess is: the
+/// models are immutable, every run has its own state and workspaces); `on_run`, if given, is called
+/// on the calling thread for each run of the result, in order, as soon as the search knows it.
+/// @throws as BisectCriticalSpeed; what `run_at` throws (after the other run has finished).
+CriticalSpeedSearch BisectCriticalSpeedTwoAtATime(const CriticalSpeedSpec& spec, const CriticalSpeedProbe& run_at,
+                                                  const std::function<void(const CriticalSpeedRun&)>& on_run = {});
+
 /// The parameters of the search's run at speed V (m/s): the run file's, with the spec's initial
 /// lateral offset, no VTK, and duration T = min(spec.duration, max(0.5 s, 0.98 L/V)), L the track
 /// left ahead of the front wheelset (to 2 m before the end): the hunting frequency grows with V, so
@@ -119,6 +132,9 @@ struct CriticalSpeedHooks {
   std::function<RunOutcome(const RunParameters& parameters, RunObserver* recorder)> run{};
   /// Called after each run with its judgement (progress output, a CSV row as the search goes).
   std::function<void(const CriticalSpeedRun& run)> on_run{};
+  /// Runs made at a time: 1 (BisectCriticalSpeed) or 2 (BisectCriticalSpeedTwoAtATime: `run` is
+  /// then called from two threads at once and must be safe so; `on_run` stays on the caller's).
+  int runs_at_a_time{1};
 };
 
 /// The critical speed of `model` on `track`: BisectCriticalSpeed over runs with

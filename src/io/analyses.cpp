@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <optional>
+#include <thread>
 
 #include <fmt/format.h>
 
@@ -435,6 +436,11 @@ std::vector<std::pair<std::string, cosim::CriticalSpeedSearch>> RunCriticalSpeed
       csv.Write(label, r);
       if (on_run) on_run(label, r);
     };
+    // Two runs at a time on two cores (the same runs and result) on rigid track, when no
+    // caller's observer (of unknown thread safety) watches them. The flexible track's runs stay
+    // one at a time: their two-thread safety (CHOLMOD, the mapped deployment's pinning) is untested.
+    hooks.runs_at_a_time =
+        t == cosim::TrackFlexibility::kRigid && also == nullptr && std::thread::hardware_concurrency() >= 2 ? 2 : 1;
     searches.emplace_back(label, cosim::FindCriticalSpeed(run.model, t, spec, hooks));
   }
   WriteCriticalSpeedJson((fs::path(out_dir) / "critical_speed.json").string(), searches, spec);

@@ -6,9 +6,12 @@
 // a step early or late, or reports a bracket it did not test.
 
 #include <array>
+#include <atomic>
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <thread>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -92,6 +95,63 @@ TEST(CriticalSpeedBisection, EachHalvingOfTheResolutionCostsOneRun) {
   EXPECT_LE(fine.lowest_unstable - fine.highest_stable, 20 / 3.6);
   EXPECT_GE(fine.highest_stable, coarse.highest_stable);
   EXPECT_LE(fine.lowest_unstable, coarse.lowest_unstable);
+}
+
+// Two runs at a time give the serial search's runs, in its order, and its bracket, for
+// thresholds across the range and at both ends, with and without decay rates to guess from (a
+// rate that is 0 at V*, or none); on_run sees exactly the result's runs; the probe really runs
+// on two threads (two calls overlap). Guards against a speculative run that leaks into the
+// result, a cached run taken for the wrong speed, or a different halving sequence.
+TEST(CriticalSpeedBisection, TwoAtATimeMakesTheSerialSearchesRuns) {
+  const CriticalSpeedSpec spec = DefaultSpec();
+  int overlaps = 0;
+  for (const bool with_rates : {true, false}) {
+    for (const double v_star : {spec.from, spec.from + 0.7, 150 / 3.6, 0.5 * (spec.from + spec.to), 187.3 / 3.6,
+                                333.3 / 3.6, spec.to - 0.1, 2.0 * spec.to}) {
+      // Rates of a parabola-like law, off from a straight line so that some guesses miss.
+      const auto probe = [&](double v) {
+        CriticalSpeedRun r = Threshold(v_star)(v);
+        r.slowest_decay_rate = with_rates ? (v_star - v) * (1.0 + 0.02 * v) : kNaN;
+        return r;
+      };
+      std::atomic<int> running{0}, overlapped{0};
+      const CriticalSpeedProbe slow_probe = [&](double v) {
+        if (++running == 2) ++overlapped;
+        std::this_thread::sleep_for(std::chrono::milliseconds(5));
+        CriticalSpeedRun r = probe(v);
+        --running;
+        return r;
+      };
+      std::vector<double> reported;
+      const CriticalSpeedSearch serial = BisectCriticalSpeed(spec, probe);
+      const CriticalSpeedSearch two = BisectCriticalSpeedTwoAtATime(
+          spec, slow_probe, [&](const CriticalSpeedRun& r) { reported.push_back(r.speed); });
+      ASSERT_EQ(two.runs.size(), serial.runs.size()) << v_star;
+      ASSERT_EQ(reported.size(), serial.runs.size()) << v_star;
+      for (size_t k = 0; k < serial.runs.size(); ++k) {
+        EXPECT_EQ(two.runs[k].speed, serial.runs[k].speed) << v_star << " run " << k;  // bit-identical
+        EXPECT_EQ(two.runs[k].stable, serial.runs[k].stable) << v_star << " run " << k;
+        EXPECT_EQ(reported[k], serial.runs[k].speed) << v_star << " run " << k;
+      }
+      EXPECT_EQ(two.outcome, serial.outcome) << v_star;
+      const auto same = [](double a, double b) { return a == b || (std::isnan(a) && std::isnan(b)); };
+      EXPECT_TRUE(same(two.highest_stable, serial.highest_stable)) << v_star;
+      EXPECT_TRUE(same(two.lowest_unstable, serial.lowest_unstable)) << v_star;
+      overlaps += overlapped.load();
+    }
+  }
+  // Every search starts with two runs at once; a loaded machine may serialise a few of them.
+  EXPECT_GE(overlaps, 1) << "no two runs ever overlapped";
+}
+
+// A run that throws on one thread: the exception reaches the caller (after the other run).
+TEST(CriticalSpeedBisection, TwoAtATimePassesARunsExceptionOn) {
+  const CriticalSpeedSpec spec = DefaultSpec();
+  const CriticalSpeedProbe failing = [&](double v) -> CriticalSpeedRun {
+    if (v == spec.to) throw InputError("the vehicle is not on the track");
+    return Threshold(200 / 3.6)(v);
+  };
+  EXPECT_THROW(BisectCriticalSpeedTwoAtATime(spec, failing), InputError);
 }
 
 TEST(CriticalSpeedBisection, StableEverywhereInTheRangeStopsAfterTwoRuns) {
