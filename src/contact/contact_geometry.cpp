@@ -82,6 +82,19 @@ struct Surfaces {
   }
 };
 
+/* The rail envelope's height at y (linear between bins) and the rail parameter there, or −∞
+   outside the table; inlined into the scan, which calls it at every scan node. */
+template <class Envelope>
+inline double LookUpEnvelope(const Envelope& env, double y, double* s_r) {
+  const double x = (y - env.y0) / env.dy;
+  const int k = static_cast<int>(std::floor(x));
+  if (k < 0 || k + 1 >= static_cast<int>(env.z.size())) return -kInf;
+  const double t = x - k;
+  if (!std::isfinite(env.z[k]) || !std::isfinite(env.z[k + 1])) return -kInf;
+  *s_r = env.s[k] + t * (env.s[k + 1] - env.s[k]);
+  return env.z[k] + t * (env.z[k + 1] - env.z[k]);
+}
+
 /* Fills a ContactPoint from a converged pair. */
 void FillPoint(const Surfaces& S, const Eigen::Isometry3d& X_TR, const PairEval& e, double s_w, double s_r,
                ContactPoint* c) {
@@ -323,14 +336,7 @@ WheelsetTrackGeometry WheelsetTrackGeometry::Build(const WheelsetTrackSetup& set
 }
 
 double WheelsetTrackGeometry::RailEnvelope(Side side, double y, double* s_r) const {
-  const Envelope& env = envelope_[static_cast<int>(side)];
-  const double x = (y - env.y0) / env.dy;
-  const int k = static_cast<int>(std::floor(x));
-  if (k < 0 || k + 1 >= static_cast<int>(env.z.size())) return -kInf;
-  const double t = x - k;
-  if (!std::isfinite(env.z[k]) || !std::isfinite(env.z[k + 1])) return -kInf;
-  *s_r = env.s[k] + t * (env.s[k + 1] - env.s[k]);
-  return env.z[k] + t * (env.z[k + 1] - env.z[k]);
+  return LookUpEnvelope(envelope_[static_cast<int>(side)], y, s_r);
 }
 
 Eigen::Isometry3d WheelsetTrackGeometry::PoseToTransform(const WheelsetPose& pose) const {
@@ -354,14 +360,25 @@ void WheelsetTrackGeometry::CalcWheelContacts(Side side, const Eigen::Isometry3d
   std::array<Candidate, 8> cand{};
   int n_cand = 0;
   const auto& nodes = scan_[i];
+  const Envelope& env = envelope_[i];
+  // The envelope's domain in the rail's y (beyond it the gap is +∞), and the most a wheel
+  // point's y in R can differ from that of its angle-free part R(1,1)·y_S + p_y per metre of
+  // ρ: |R(1,0) sin θ − R(1,2) cos θ| ≤ hypot(R(1,0), R(1,2)).
+  const double env_lo = env.y0, env_hi = env.y0 + env.dy * static_cast<double>(env.z.size());
+  const double swing = std::hypot(S.R(1, 0), S.R(1, 2));
   // Vertical gap at scan node k (and the rail parameter there).
   const auto scan_gap = [&](size_t k, double* s_r) {
     const ScanNode& nd = nodes[k];
+    const double rho = S.r0 - nd.z;
+    const double y_S = S.sg * (S.b + nd.y);
+    // A node that cannot lie over the rail head whatever its angle θ: +∞ without solving for
+    // θ (the lookup below would say the same).
+    const double y_mid = S.sg * (S.R(1, 1) * y_S + S.p.y()), y_swing = 1.01 * swing * std::abs(rho) + 1e-9;
+    if (y_mid + y_swing < env_lo || y_mid - y_swing > env_hi) return kInf;
     double st = 0.0, ct = 1.0;
     TangencyAngle(S.R, S.sg, nd.dy, nd.dz, &st, &ct);
-    const double rho = S.r0 - nd.z;
-    const Vec3 w = S.R * Vec3(rho * st, S.sg * (S.b + nd.y), -rho * ct) + S.p;
-    const double zt = RailEnvelope(side, S.sg * w.y(), s_r);
+    const Vec3 w = S.R * Vec3(rho * st, y_S, -rho * ct) + S.p;
+    const double zt = LookUpEnvelope(env, S.sg * w.y(), s_r);
     return std::isfinite(zt) ? w.z() - zt : kInf;
   };
   double g_prev2 = kInf, g_prev = kInf, s_prev = 0.0, sr_prev = 0.0;

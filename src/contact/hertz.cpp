@@ -14,6 +14,14 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
+/* The complete elliptic integrals in double precision: Boost's default policy promotes double
+   to long double (x87 arithmetic), which made them the costliest part of a Hertz ellipse (the
+   eccentricity's secant iterations evaluate them ~10 times per contact, every right-hand side).
+   Double precision keeps them to a few ulp (docs/performance.md, "Rigid track"). */
+using DoublePolicy = boost::math::policies::policy<boost::math::policies::promote_double<false>>;
+double EllipticK(double e) { return boost::math::ellint_1(e, DoublePolicy()); }
+double EllipticE(double e) { return boost::math::ellint_2(e, DoublePolicy()); }
+
 /* B′/A′ as a function of e, and (K − E)/e² computed without cancellation for small e. */
 void RatioOf(double e, double* ratio, double* k_minus_e_over_e2, double* K) {
   if (e < 1e-4) {
@@ -24,7 +32,7 @@ void RatioOf(double e, double* ratio, double* k_minus_e_over_e2, double* K) {
     *ratio = 1.0 + 0.75 * e2;
     return;
   }
-  const double Kv = boost::math::ellint_1(e), Ev = boost::math::ellint_2(e);
+  const double Kv = EllipticK(e), Ev = EllipticE(e);
   *K = Kv;
   *k_minus_e_over_e2 = (Kv - Ev) / (e * e);
   *ratio = (Ev / (1.0 - e * e) - Kv) / (Kv - Ev);
@@ -69,7 +77,7 @@ void HertzMn(double theta, double* m, double* n) {
   const double c = std::cos(theta);
   const double ratio = (1.0 + c) / std::max(1e-300, 1.0 - c);  // B/A with cos θ = (B − A)/(A + B)
   const double e = HertzEccentricity(ratio);
-  const double Ev = e < 1e-4 ? 0.5 * kPi * (1.0 - e * e / 4.0) : boost::math::ellint_2(e);
+  const double Ev = e < 1e-4 ? 0.5 * kPi * (1.0 - e * e / 4.0) : EllipticE(e);
   *m = std::cbrt(2.0 * Ev / (kPi * (1.0 - e * e)));
   *n = *m * std::sqrt(1.0 - e * e);
 }
@@ -97,7 +105,7 @@ HertzEllipse CalcHertzEllipse(double A, double B, double E_star) {
   // δ = 3 N K / (2π a E*) = c N^{2/3} → N = (δ/c)^{3/2}.
   const double c = 3.0 * K / (2.0 * kPi * a1 * E_star);
   h.stiffness = std::pow(c, -1.5);
-  const double Ev = h.e < 1e-4 ? 0.5 * kPi * (1.0 - h.e * h.e / 4.0) : boost::math::ellint_2(h.e);
+  const double Ev = h.e < 1e-4 ? 0.5 * kPi * (1.0 - h.e * h.e / 4.0) : EllipticE(h.e);
   h.m = std::cbrt(2.0 * Ev / (kPi * (1.0 - h.e * h.e)));
   h.n = h.m * std::sqrt(1.0 - h.e * h.e);
   h.a_per_load = x_major ? a1 : b1;
