@@ -34,10 +34,10 @@ inline void TangencyAngle(const Mat3& R, double sg, double dy, double dz, double
     *c = 1.0;
     return;
   }
-  const double r = std::sqrt(r2);
-  const double ch = std::clamp(C / r, -1.0, 1.0), sh = std::sqrt(1.0 - ch * ch);
-  const double c1 = (B * ch + A * sh) / r, s1 = (A * ch - B * sh) / r;
-  const double c2 = (B * ch - A * sh) / r, s2 = (A * ch + B * sh) / r;
+  const double inv_r = 1.0 / std::sqrt(r2);  // one division: this runs at every scan node
+  const double ch = std::clamp(C * inv_r, -1.0, 1.0), sh = std::sqrt(1.0 - ch * ch);
+  const double c1 = (B * ch + A * sh) * inv_r, s1 = (A * ch - B * sh) * inv_r;
+  const double c2 = (B * ch - A * sh) * inv_r, s2 = (A * ch + B * sh) * inv_r;
   if (c1 >= c2) {
     *s = s1;
     *c = c1;
@@ -83,12 +83,14 @@ struct Surfaces {
 };
 
 /* The rail envelope's height at y (linear between bins) and the rail parameter there, or −∞
-   outside the table; inlined into the scan, which calls it at every scan node. */
+   outside the table; `inv_dy` = 1/env.dy. Inlined into the scan, which calls it at every scan
+   node (hence no division and no floor: x < 0 is outside, and truncation is floor above). */
 template <class Envelope>
-inline double LookUpEnvelope(const Envelope& env, double y, double* s_r) {
-  const double x = (y - env.y0) / env.dy;
-  const int k = static_cast<int>(std::floor(x));
-  if (k < 0 || k + 1 >= static_cast<int>(env.z.size())) return -kInf;
+inline double LookUpEnvelope(const Envelope& env, double inv_dy, double y, double* s_r) {
+  const double x = (y - env.y0) * inv_dy;
+  if (!(x >= 0.0)) return -kInf;
+  const int k = static_cast<int>(std::min(x, 1e9));
+  if (k + 1 >= static_cast<int>(env.z.size())) return -kInf;
   const double t = x - k;
   if (!std::isfinite(env.z[k]) || !std::isfinite(env.z[k + 1])) return -kInf;
   *s_r = env.s[k] + t * (env.s[k + 1] - env.s[k]);
@@ -336,7 +338,8 @@ WheelsetTrackGeometry WheelsetTrackGeometry::Build(const WheelsetTrackSetup& set
 }
 
 double WheelsetTrackGeometry::RailEnvelope(Side side, double y, double* s_r) const {
-  return LookUpEnvelope(envelope_[static_cast<int>(side)], y, s_r);
+  const Envelope& env = envelope_[static_cast<int>(side)];
+  return LookUpEnvelope(env, 1.0 / env.dy, y, s_r);
 }
 
 Eigen::Isometry3d WheelsetTrackGeometry::PoseToTransform(const WheelsetPose& pose) const {
@@ -366,6 +369,7 @@ void WheelsetTrackGeometry::CalcWheelContacts(Side side, const Eigen::Isometry3d
   // ρ: |R(1,0) sin θ − R(1,2) cos θ| ≤ hypot(R(1,0), R(1,2)).
   const double env_lo = env.y0, env_hi = env.y0 + env.dy * static_cast<double>(env.z.size());
   const double swing = std::hypot(S.R(1, 0), S.R(1, 2));
+  const double inv_dy = 1.0 / env.dy;
   // Vertical gap at scan node k (and the rail parameter there).
   const auto scan_gap = [&](size_t k, double* s_r) {
     const ScanNode& nd = nodes[k];
@@ -378,7 +382,7 @@ void WheelsetTrackGeometry::CalcWheelContacts(Side side, const Eigen::Isometry3d
     double st = 0.0, ct = 1.0;
     TangencyAngle(S.R, S.sg, nd.dy, nd.dz, &st, &ct);
     const Vec3 w = S.R * Vec3(rho * st, y_S, -rho * ct) + S.p;
-    const double zt = LookUpEnvelope(env, S.sg * w.y(), s_r);
+    const double zt = LookUpEnvelope(env, inv_dy, S.sg * w.y(), s_r);
     return std::isfinite(zt) ? w.z() - zt : kInf;
   };
   double g_prev2 = kInf, g_prev = kInf, s_prev = 0.0, sr_prev = 0.0;

@@ -1,6 +1,7 @@
 #include "contact/hertz.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include <boost/math/special_functions/ellint_1.hpp>
@@ -38,15 +39,9 @@ void RatioOf(double e, double* ratio, double* k_minus_e_over_e2, double* K) {
   *ratio = (Ev / (1.0 - e * e) - Kv) / (Kv - Ev);
 }
 
-}  // namespace
-
-double HertzEccentricity(double ratio) {
-  FERRO_THROW_UNLESS(std::isfinite(ratio) && ratio >= 1.0, fmt::format("expected B/A >= 1, got {}", ratio));
-  if (ratio - 1.0 < 1e-12) return 0.0;
-  if (ratio - 1.0 < 1e-8) return std::sqrt((ratio - 1.0) / 0.75);
-  // Solve f(u) = ln r(t) − ln ratio = 0 for u = ln t, t = 1 − e² (r decreases with t), by the
-  // secant method safeguarded with a bracket; start from Greenwood's b/a ≈ (A/B)^{2/3}.
-  const double target = std::log(ratio);
+/* u = ln t, t = 1 − e², solving f(u) = ln r(t) − target = 0 (r decreases with t) by the secant
+   method safeguarded with a bracket, from u0 and a second point du from it. */
+double SolveLogT(double target, double u0, double du) {
   const auto f = [&](double u) {
     const double t = std::exp(u);
     double r = 0.0, km = 0.0, K = 0.0;
@@ -54,10 +49,10 @@ double HertzEccentricity(double ratio) {
     return std::log(r) - target;
   };
   double lo = std::log(1e-16), hi = 0.0;  // f(lo) > 0 > f(hi)
-  double u0 = std::clamp(-4.0 / 3.0 * target, lo + 1e-3, -1e-12);
+  u0 = std::clamp(u0, lo + 1e-3, -1e-12);
   double f0 = f(u0);
   (f0 > 0 ? lo : hi) = u0;
-  double u1 = u0 + (f0 > 0 ? 0.01 : -0.01);
+  double u1 = u0 + (f0 > 0 ? du : -du);
   u1 = std::clamp(u1, lo, hi);
   double f1 = f(u1);
   for (int it = 0; it < 100; ++it) {
@@ -70,7 +65,47 @@ double HertzEccentricity(double ratio) {
     u1 = u2;
     f1 = f(u1);
   }
-  return std::sqrt(std::max(0.0, 1.0 - std::exp(u1)));
+  return u1;
+}
+
+/* Start values of SolveLogT: u at ln r = k/kSteps, k = 0 … kSize − 1 (r up to e^16 ≈ 9·10⁶),
+   solved once from Greenwood's b/a ≈ (A/B)^{2/3}; linear between them the start is within
+   ~1e-5 of the root, and the secant then needs two or three iterations instead of six to
+   eight (each a pair of elliptic integrals). A fixed array, built on first use (thread-safe
+   static initialisation, no heap). */
+constexpr int kStartSteps = 128;
+constexpr int kStartSize = 16 * kStartSteps + 1;
+const std::array<double, kStartSize>& StartTable() {
+  static const std::array<double, kStartSize> table = [] {
+    std::array<double, kStartSize> u{};
+    u[0] = 0.0;
+    for (int k = 1; k < kStartSize; ++k) {
+      const double target = static_cast<double>(k) / kStartSteps;
+      u[static_cast<size_t>(k)] = SolveLogT(target, -4.0 / 3.0 * target, 0.01);
+    }
+    return u;
+  }();
+  return table;
+}
+
+}  // namespace
+
+double HertzEccentricity(double ratio) {
+  FERRO_THROW_UNLESS(std::isfinite(ratio) && ratio >= 1.0, fmt::format("expected B/A >= 1, got {}", ratio));
+  if (ratio - 1.0 < 1e-12) return 0.0;
+  if (ratio - 1.0 < 1e-8) return std::sqrt((ratio - 1.0) / 0.75);
+  const double target = std::log(ratio);
+  const double x = target * kStartSteps;
+  double u = 0.0;
+  if (x < kStartSize - 1) {
+    const auto& table = StartTable();
+    const int k = static_cast<int>(x);
+    const double w = x - k;
+    u = SolveLogT(target, (1.0 - w) * table[static_cast<size_t>(k)] + w * table[static_cast<size_t>(k) + 1], 1e-5);
+  } else {
+    u = SolveLogT(target, -4.0 / 3.0 * target, 0.01);
+  }
+  return std::sqrt(std::max(0.0, 1.0 - std::exp(u)));
 }
 
 void HertzMn(double theta, double* m, double* n) {
