@@ -187,6 +187,18 @@ void VehicleSide::CheckDerailment(int k, const WheelsetFrame& f, const contact::
 
 void VehicleSide::AddContactForces(const multibody::State& state, multibody::ExternalLoads* loads) {
   for (int k = 0; k < num_wheelsets(); ++k) {
+    // The contact search's warm start and the impact velocities come from the last accepted
+    // state's evaluation (CalcOutputs), not from the integrator's last trial state: between
+    // two outputs the forces are a function of the state alone. Carried over from trial to
+    // trial, the warm start made them depend on the integrator's trial history, and in flange
+    // contact with several candidates CVODE's error test then fell to ~1e-7 s steps
+    // (docs/performance.md, "Rigid track").
+    if (has_output_memory_) {
+      Memory& m = rhs_memory_[static_cast<size_t>(k)];
+      const Memory& accepted = output_memory_[static_cast<size_t>(k)];
+      m.search.previous = accepted.search.previous;
+      m.contact = accepted.contact;
+    }
     WheelsetFrame f;
     CalcWheelsetFrame(state, k, &f);
     const Mat3& R_WT = f.X_WT.linear();
@@ -448,6 +460,7 @@ void VehicleSide::CalcOutputs(const multibody::State& state, std::array<Wheelset
     // The accepted state's verdict (the right-hand side only lets CVODE retry its trial states).
     CheckDerailment(k, f, scratch_.data(), state.t, false);
   }
+  has_output_memory_ = true;
 }
 
 }  // namespace ferro::cosim

@@ -81,7 +81,9 @@ class VehicleSide final : public VehicleEndpoint {
   const std::vector<int>& wheelsets() const { return wheelsets_; }
 
   /// The multibody applied force: contact forces of every wheel at `state` against the rail
-  /// extrapolated from the last EndStep (cosim/exchange.h). No heap allocation.
+  /// extrapolated from the last EndStep (cosim/exchange.h). The contact search's warm start and
+  /// impact velocities are those of the last CalcOutputs (an accepted state) once there is one,
+  /// so that between two outputs the result depends on `state` alone. No heap allocation.
   /// @throws NumericalError on a derailment (naming the time, place and cause).
   void AddContactForces(const multibody::State& state, multibody::ExternalLoads* loads);
 
@@ -157,6 +159,8 @@ class VehicleSide final : public VehicleEndpoint {
   double t_rail_{0.0};
   std::array<double, kMaxWheelsets> s_guess_{};
   std::array<Memory, kMaxWheelsets> rhs_memory_{}, track_memory_{}, output_memory_{};
+  // output_memory_ holds an accepted state's contacts: the right-hand side starts from it.
+  bool has_output_memory_{false};
   std::array<WheelsetFrame, kMaxWheelsets> step_frames_{};  // at t_{n+1}, from BeginStep
   std::array<contact::WheelForces, 2> scratch_{};
   contact::WheelForces jac_forces_{};

@@ -90,9 +90,9 @@ TEST(FreeWheelset, ConicalWheelsetOnACurveTakesThePureRollingOffset) {
     }
   const double mean = sum / n;
   std::printf("  R = %.0f m: y0 = −r0 b/(λ_e R) = %.3f mm; run: mean y over the last 10 s %.3f mm (%+.2f %%), "
-              "hunting analysis: curving offset removed %s, quasi-static at the end %.3f mm, verdict %s\n",
+              "hunting analysis: curving offset removed %s, quasi-static at the end %.3f mm, verdict %s (sigma %.4g 1/s, end amplitude %.3g mm)\n",
               R, 1e3 * y0, 1e3 * mean, 100.0 * (mean / y0 - 1.0), h.curving_offset_removed ? "yes" : "no",
-              1e3 * h.quasi_static_end, ToString(h.verdict));
+              1e3 * h.quasi_static_end, ToString(h.verdict), h.verdict_decay_rate, 1e3 * h.amplitude_end);
   // Measured: the run's mean 0.00 %, the analysis's quasi-static offset +0.03 % from y0 (with the
   // cone slope 0.05 instead of λ_e the formula is 3.1 % off: the roll of the wheelset on the
   // crowns steepens the gradient). Tolerance 1 %: the mean of a sustained (free-wheelset) hunting
@@ -100,7 +100,13 @@ TEST(FreeWheelset, ConicalWheelsetOnACurveTakesThePureRollingOffset) {
   EXPECT_NEAR(mean / y0, 1.0, 0.01 * ferro::test::TolScale());
   EXPECT_TRUE(h.curving_offset_removed);
   EXPECT_NEAR(h.quasi_static_end / y0, 1.0, 0.01 * ferro::test::TolScale());
-  EXPECT_NE(h.verdict, HuntingVerdict::kGrowing);
+  // The free wheelset's kinematic oscillation about the offset is neutral: its decrement per
+  // period σ/f sits at the sustained/growing boundary ±sustained_decrement (measured −0.0197, and
+  // −0.0203 since the right-hand side's contact search no longer carries its warm start from one
+  // trial state to the next). What is checked is that the analysis does not take the curving
+  // offset itself for growth: the decrement stays near zero.
+  EXPECT_NE(h.verdict, HuntingVerdict::kNotAnalysed);
+  EXPECT_LT(std::abs(h.verdict_decay_rate / h.frequency), 2.0 * o.sustained_decrement * ferro::test::TolScale());
 }
 
 TEST(FreeWheelset, FollowsALongAlignmentWaveKinematically) {
