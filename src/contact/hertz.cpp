@@ -1,6 +1,7 @@
 #include "contact/hertz.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include <boost/math/special_functions/ellint_1.hpp>
@@ -14,6 +15,14 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
+/* The complete elliptic integrals in double precision: Boost's default policy promotes double
+   to long double (x87 arithmetic), which made them the costliest part of a Hertz ellipse (the
+   eccentricity's secant iterations evaluate them ~10 times per contact, every right-hand side).
+   Double precision keeps them to a few ulp (docs/performance.md, "Rigid track"). */
+using DoublePolicy = boost::math::policies::policy<boost::math::policies::promote_double<false>>;
+double EllipticK(double e) { return boost::math::ellint_1(e, DoublePolicy()); }
+double EllipticE(double e) { return boost::math::ellint_2(e, DoublePolicy()); }
+
 /* B′/A′ as a function of e, and (K − E)/e² computed without cancellation for small e. */
 void RatioOf(double e, double* ratio, double* k_minus_e_over_e2, double* K) {
   if (e < 1e-4) {
@@ -24,21 +33,15 @@ void RatioOf(double e, double* ratio, double* k_minus_e_over_e2, double* K) {
     *ratio = 1.0 + 0.75 * e2;
     return;
   }
-  const double Kv = boost::math::ellint_1(e), Ev = boost::math::ellint_2(e);
+  const double Kv = EllipticK(e), Ev = EllipticE(e);
   *K = Kv;
   *k_minus_e_over_e2 = (Kv - Ev) / (e * e);
   *ratio = (Ev / (1.0 - e * e) - Kv) / (Kv - Ev);
 }
 
-}  // namespace
-
-double HertzEccentricity(double ratio) {
-  FERRO_THROW_UNLESS(std::isfinite(ratio) && ratio >= 1.0, fmt::format("expected B/A >= 1, got {}", ratio));
-  if (ratio - 1.0 < 1e-12) return 0.0;
-  if (ratio - 1.0 < 1e-8) return std::sqrt((ratio - 1.0) / 0.75);
-  // Solve f(u) = ln r(t) − ln ratio = 0 for u = ln t, t = 1 − e² (r decreases with t), by the
-  // secant method safeguarded with a bracket; start from Greenwood's b/a ≈ (A/B)^{2/3}.
-  const double target = std::log(ratio);
+/* u = ln t, t = 1 − e², solving f(u) = ln r(t) − target = 0 (r decreases with t) by the secant
+   method safeguarded with a bracket, from u0 and a second point du from it. */
+double SolveLogT(double target, double u0, double du) {
   const auto f = [&](double u) {
     const double t = std::exp(u);
     double r = 0.0, km = 0.0, K = 0.0;
@@ -46,10 +49,10 @@ double HertzEccentricity(double ratio) {
     return std::log(r) - target;
   };
   double lo = std::log(1e-16), hi = 0.0;  // f(lo) > 0 > f(hi)
-  double u0 = std::clamp(-4.0 / 3.0 * target, lo + 1e-3, -1e-12);
+  u0 = std::clamp(u0, lo + 1e-3, -1e-12);
   double f0 = f(u0);
   (f0 > 0 ? lo : hi) = u0;
-  double u1 = u0 + (f0 > 0 ? 0.01 : -0.01);
+  double u1 = u0 + (f0 > 0 ? du : -du);
   u1 = std::clamp(u1, lo, hi);
   double f1 = f(u1);
   for (int it = 0; it < 100; ++it) {
@@ -62,14 +65,54 @@ double HertzEccentricity(double ratio) {
     u1 = u2;
     f1 = f(u1);
   }
-  return std::sqrt(std::max(0.0, 1.0 - std::exp(u1)));
+  return u1;
+}
+
+/* Start values of SolveLogT: u at ln r = k/kSteps, k = 0 … kSize − 1 (r up to e^16 ≈ 9·10⁶),
+   solved once from Greenwood's b/a ≈ (A/B)^{2/3}; linear between them the start is within
+   ~1e-5 of the root, and the secant then needs two or three iterations instead of six to
+   eight (each a pair of elliptic integrals). A fixed array, built on first use (thread-safe
+   static initialisation, no heap). */
+constexpr int kStartSteps = 128;
+constexpr int kStartSize = 16 * kStartSteps + 1;
+const std::array<double, kStartSize>& StartTable() {
+  static const std::array<double, kStartSize> table = [] {
+    std::array<double, kStartSize> u{};
+    u[0] = 0.0;
+    for (int k = 1; k < kStartSize; ++k) {
+      const double target = static_cast<double>(k) / kStartSteps;
+      u[static_cast<size_t>(k)] = SolveLogT(target, -4.0 / 3.0 * target, 0.01);
+    }
+    return u;
+  }();
+  return table;
+}
+
+}  // namespace
+
+double HertzEccentricity(double ratio) {
+  FERRO_THROW_UNLESS(std::isfinite(ratio) && ratio >= 1.0, fmt::format("expected B/A >= 1, got {}", ratio));
+  if (ratio - 1.0 < 1e-12) return 0.0;
+  if (ratio - 1.0 < 1e-8) return std::sqrt((ratio - 1.0) / 0.75);
+  const double target = std::log(ratio);
+  const double x = target * kStartSteps;
+  double u = 0.0;
+  if (x < kStartSize - 1) {
+    const auto& table = StartTable();
+    const int k = static_cast<int>(x);
+    const double w = x - k;
+    u = SolveLogT(target, (1.0 - w) * table[static_cast<size_t>(k)] + w * table[static_cast<size_t>(k) + 1], 1e-5);
+  } else {
+    u = SolveLogT(target, -4.0 / 3.0 * target, 0.01);
+  }
+  return std::sqrt(std::max(0.0, 1.0 - std::exp(u)));
 }
 
 void HertzMn(double theta, double* m, double* n) {
   const double c = std::cos(theta);
   const double ratio = (1.0 + c) / std::max(1e-300, 1.0 - c);  // B/A with cos θ = (B − A)/(A + B)
   const double e = HertzEccentricity(ratio);
-  const double Ev = e < 1e-4 ? 0.5 * kPi * (1.0 - e * e / 4.0) : boost::math::ellint_2(e);
+  const double Ev = e < 1e-4 ? 0.5 * kPi * (1.0 - e * e / 4.0) : EllipticE(e);
   *m = std::cbrt(2.0 * Ev / (kPi * (1.0 - e * e)));
   *n = *m * std::sqrt(1.0 - e * e);
 }
@@ -97,7 +140,7 @@ HertzEllipse CalcHertzEllipse(double A, double B, double E_star) {
   // δ = 3 N K / (2π a E*) = c N^{2/3} → N = (δ/c)^{3/2}.
   const double c = 3.0 * K / (2.0 * kPi * a1 * E_star);
   h.stiffness = std::pow(c, -1.5);
-  const double Ev = h.e < 1e-4 ? 0.5 * kPi * (1.0 - h.e * h.e / 4.0) : boost::math::ellint_2(h.e);
+  const double Ev = h.e < 1e-4 ? 0.5 * kPi * (1.0 - h.e * h.e / 4.0) : EllipticE(h.e);
   h.m = std::cbrt(2.0 * Ev / (kPi * (1.0 - h.e * h.e)));
   h.n = h.m * std::sqrt(1.0 - h.e * h.e);
   h.a_per_load = x_major ? a1 : b1;
