@@ -297,8 +297,10 @@ void DeclareSleeperGeometry(Archive* a, track::SleeperGeometrySpec* g) {
           .doc = "the sleeper's mesh", .flow_style = true});
   const std::pair<const char*, track::SleeperSectionSpec*> sections[] = {
       {"start", &g->start}, {"middle", &g->middle}, {"end", &g->end}};
-  for (const auto& [key, section] : sections)
-    a->Map({.key = key, .declare = [section](Archive* m) { DeclareSection(m, section); }, .required = true,
+  for (const auto& key_section : sections)  // (no structured binding: clang before 16 cannot capture one)
+    a->Map({.key = key_section.first,
+            .declare = [section = key_section.second](Archive* m) { DeclareSection(m, section); },
+            .required = true,
             .doc = "the segment's section (for a beam along y: `Iyy` vertical bending, `Izz` bending in the track "
                    "plane, `Ixx` torsion)", .flow_style = true});
 }
@@ -934,7 +936,9 @@ void DeclareIrregularities(Archive* a, track::IrregularitySetSpec* irr, const st
   ListField synthetic = Items("synthetic", &irr->synthetic, DeclareSynthetic, "record",
                               "synthetic records (one realisation of a spectrum each)");
   bool has_measured = !irr->measured.empty(), has_synthetic = !irr->synthetic.empty();
-  for (auto [f, present] : {std::pair{&measured, &has_measured}, std::pair{&synthetic, &has_synthetic}}) {
+  for (auto field_present : {std::pair{&measured, &has_measured}, std::pair{&synthetic, &has_synthetic}}) {
+    ListField* f = field_present.first;  // (not a structured binding: clang before 16 cannot capture one)
+    bool* present = field_present.second;
     f->item_noun = "record";
     f->min_items = 1;
     a->Optional({.key = f->key, .present = present, .declare = [f](Archive* x) { x->List(*f); }, .absent = "none"});

@@ -337,10 +337,11 @@ std::optional<TrackModel> TrackModel::Build(const TrackSpec& spec, Diagnostics* 
       mesh.beams.push_back(beam);
     }
     // Rail nodes above the seats: the rail has a node at every sleeper.
+    // (info.s, not the structured binding s: clang before 16 cannot capture a binding.)
     auto rail_node_at = [&](int side) {
       const auto& ss = model.rail_node_s_[static_cast<size_t>(side)];
-      const auto it = std::lower_bound(ss.begin(), ss.end(), s - kSTolerance);
-      FERRO_DEMAND(it != ss.end() && std::abs(*it - s) <= kSTolerance);
+      const auto it = std::lower_bound(ss.begin(), ss.end(), info.s - kSTolerance);
+      FERRO_DEMAND(it != ss.end() && std::abs(*it - info.s) <= kSTolerance);
       return model.rail_nodes_[static_cast<size_t>(side)][static_cast<size_t>(it - ss.begin())];
     };
     info.rail_right = rail_node_at(0);
