@@ -14,7 +14,8 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 option(FERRO_WERROR "Treat warnings as errors" OFF)
-option(FERRO_SANITIZE "Build with ASan/UBSan" OFF)
+option(FERRO_SANITIZE "Build with ASan/UBSan; any report aborts (scripts/run-sanitizers)" OFF)
+option(FERRO_FUZZ "Build the libFuzzer targets in fuzz/ (clang only; scripts/fuzz)" OFF)
 option(FERRO_BUILD_TESTS "Build the tests" ON)
 option(FERRO_BUILD_BENCHMARKS "Build the benchmarks" ON)
 option(FERRO_BUILD_PYTHON "Build the Python module ferro (python/, needs pybind11-dev and python3-dev)" ON)
@@ -40,6 +41,10 @@ find_package(Spectra REQUIRED)           # eigenvalues of the track (modes)
 find_package(Boost 1.74 REQUIRED)        # Boost.Math (elliptic integrals), Boost.Interprocess
 
 add_subdirectory(src)
+
+if(FERRO_FUZZ)
+  add_subdirectory(fuzz)
+endif()
 
 if(FERRO_BUILD_TESTS)
   enable_testing()

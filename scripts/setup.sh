@@ -18,6 +18,10 @@ PACKAGES=(
   nlohmann-json3-dev       # summary.json and other JSON outputs
   libspectra-dev           # eigenvalues of the track (modes)
   libgtest-dev libgmock-dev libbenchmark-dev
+  clang                    # the sanitizer + fuzzing build (scripts/run-sanitizers, scripts/fuzz)
+  libclang-rt-14-dev       # clang's ASan/UBSan/libFuzzer runtimes: only recommended by clang, so
+                           # --no-install-recommends leaves them out and -fsanitize=fuzzer cannot link
+  llvm-14                  # llvm-symbolizer: file:line in sanitizer and fuzzer reports
   python3-numpy python3-matplotlib python3-yaml   # plots and scripts (for /usr/bin/python3)
   python3-dev pybind11-dev # the Python module ferro (python/)
   python3-pandas           # its result tables
