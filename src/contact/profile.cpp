@@ -76,6 +76,16 @@ bool ValidateProfilePoints(const ProfilePoints& p, Diagnostics* diagnostics) {
       return false;
     }
   }
+  double length = 0.0;
+  for (size_t i = 1; i < n; ++i) length += std::hypot(p.y[i] - p.y[i - 1], p.z[i] - p.z[i - 1]);
+  if (!(length <= kMaxProfileLength)) {
+    diagnostics->Error(At(p, 0), what,
+                       fmt::format("the points span {:.4g} m along the profile; expected a wheel or rail "
+                                   "cross-section at most {} m long; hint: are millimetres read as metres (the "
+                                   "csv header y_mm or y_m, SIMPACK's units.len.f)?",
+                                   length, kMaxProfileLength));
+    return false;
+  }
   if (p.y.back() < p.y.front()) {
     diagnostics->Error(At(p, 0), what,
                        fmt::format("points run from the field side to the flange side (first y = {}, last y = {}); "

@@ -40,8 +40,15 @@ inline constexpr double kDuplicatePointDistance = 1e-7;
 /// are accepted (a vertical flange back measured with noise).
 inline constexpr double kMaxOverhang = 0.5e-3;
 
-/// Checks a point set: at least kMinProfilePoints points, all finite, no duplicated consecutive
-/// points, sorted (y increasing, overhang ≤ kMaxOverhang), no self-intersection (loop).
+/// Longest profile accepted, m, measured along its points (the sum of the chords). A wheel or rail
+/// profile is a cross-section some 0.1–0.3 m long; a longer point set is a wrong unit (mm read as
+/// m) or not a profile, and the samplings along the profile (Profile::Build, the contact search)
+/// would grow with its length without bound.
+inline constexpr double kMaxProfileLength = 1.0;
+
+/// Checks a point set: at least kMinProfilePoints points, all finite, at most kMaxProfileLength
+/// long, no duplicated consecutive points, sorted (y increasing, overhang ≤ kMaxOverhang), no
+/// self-intersection (loop).
 /// Every problem is reported to `diagnostics`, located at the point's source line.
 /// @returns true if the points can be interpolated.
 bool ValidateProfilePoints(const ProfilePoints& points, Diagnostics* diagnostics);

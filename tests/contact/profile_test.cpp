@@ -222,6 +222,38 @@ TEST(ProfileValidation, LoopIsRejected) {
   EXPECT_NE(d.Format().find("crosses itself (a loop)"), std::string::npos) << d.Format();
 }
 
+TEST(ProfileValidation, MillimetresReadAsMetresAreRejected) {
+  // A 4 mm wide strip read in metres: 4 m along the points, beyond any cross-section.
+  Diagnostics d;
+  EXPECT_FALSE(ValidateProfilePoints(Points({0, 1, 2, 3, 4}, {0, 0, 0, 0, 0}), &d));
+  EXPECT_NE(d.Format().find("bad.csv:2: error: wheel profile: the points span 4 m along the profile; expected a "
+                            "wheel or rail cross-section at most 1 m long"),
+            std::string::npos)
+      << d.Format();
+}
+
+TEST(ProfileValidation, LongPointSetIsRejectedBeforeTheSplineSamplesIt) {
+  // Found by fuzz/profile_fuzzer (fuzz/corpus/profile/finding-*): a SIMPACK file with
+  // units.len.f = 1e-300 gave points 1e300 m apart, and Profile::Build's sampling count
+  // length / 1e-5 overflowed int (undefined behaviour; a length of metres merely hangs it).
+  Diagnostics d;
+  ProfileReadOptions o;
+  o.format = ProfileFormat::kSimpack;
+  std::string text = "units.len.f = 1e-300\npoint.begin\n";
+  for (int i = 0; i <= 10; ++i) text += std::to_string(i) + " 0." + std::to_string(i) + "\n";
+  text += "point.end\n";
+  const auto points = ParseProfileText(text, "a.prw", o, &d);
+  ASSERT_TRUE(points) << d.Format();
+  EXPECT_THROW(Profile::Build(*points), InputError);
+  // Zigzag in z inside a small box: a long chord sum without a self-crossing.
+  std::vector<double> y, z;
+  for (int i = 0; i < 2000; ++i) {
+    y.push_back(i * 1e-4);
+    z.push_back(i % 2 == 0 ? 0.0 : 0.05);
+  }
+  EXPECT_THROW(Profile::Build(Points(y, z)), InputError);
+}
+
 TEST(ProfileValidation, BuildThrowsWithTheMessage) {
   EXPECT_THROW(Profile::Build(Points({0, 1e-3}, {0, 0})), InputError);
 }
