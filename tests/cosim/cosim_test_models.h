@@ -13,6 +13,7 @@
 #include "cosim/cosimulation.h"
 #include "multibody/mbs_system.h"
 #include "track/alignment.h"
+#include "track/irregularities.h"
 #include "track/track_spec.h"
 
 namespace ferro::cosim::test {
@@ -140,6 +141,24 @@ inline bool PutOnCurve(CoupledModel* m, double straight, double transition, doub
   if (!track::MakeAlignmentTrackGeometry(a, &m->track_spec.geometry, d)) return false;
   m->reference.emplace(m->track_spec.geometry, kRailAxisDepth);
   return true;
+}
+
+/* A vertical profile z = a sin(2π s/λ) on both rails over [0, length], sampled every 5 mm and
+   faded in over 2 m from s = 0. */
+inline track::IrregularityField SineVerticalProfile(double amplitude, double wavelength, double length) {
+  track::IrregularitySetSpec spec;
+  spec.present = true;
+  spec.taper_length = 2.0;
+  track::MeasuredIrregularitySpec r;
+  r.component = track::IrregularityComponent::kVerticalProfile;
+  const int n = static_cast<int>(length / 0.005);
+  for (int k = 0; k <= n; ++k) {
+    r.s.push_back(0.005 * k);
+    r.value.push_back(amplitude * std::sin(2.0 * M_PI * r.s.back() / wavelength));
+  }
+  spec.measured.push_back(r);
+  Diagnostics d;
+  return track::IrregularityField::Build(spec, 0.0, length, &d);
 }
 
 /* Lateral displacement record of wheelset 0. */

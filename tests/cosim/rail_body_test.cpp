@@ -37,25 +37,6 @@ class LoadRecorder final : public RunObserver {
   }
 };
 
-/* A vertical profile z = a sin(2π s/λ) on both rails, from s = 0 (faded in over 2 m). */
-track::IrregularityField SineProfile(double amplitude, double wavelength, double length) {
-  track::IrregularitySetSpec spec;
-  spec.present = true;
-  spec.taper_length = 2.0;
-  track::MeasuredIrregularitySpec r;
-  r.component = track::IrregularityComponent::kVerticalProfile;
-  const int n = static_cast<int>(length / 0.005);
-  for (int k = 0; k <= n; ++k) {
-    r.s.push_back(0.005 * k);
-    r.value.push_back(amplitude * std::sin(2.0 * kPi * r.s.back() / wavelength));
-  }
-  spec.measured.push_back(r);
-  Diagnostics d;
-  track::IrregularityField f = track::IrregularityField::Build(spec, 0.0, length, &d);
-  EXPECT_FALSE(d.has_errors());
-  return f;
-}
-
 /* Amplitude of the component of x at frequency f (least squares on cos, sin and a constant)
    over the samples with t ≥ t0. */
 double HarmonicAmplitude(const std::vector<double>& t, const std::vector<double>& x, double f, double t0) {
@@ -116,7 +97,7 @@ TEST(RailBody, VerticalWheelLoadOverASinusoidFollowsTheLinearFrequencyResponse) 
     m.run.output_every = 1;
     m.run.rail_body.enabled = c.rail_body;
     m.contact_parameters.normal.law = contact::NormalDampingLaw::kNone;
-    m.irregularities = SineProfile(amplitude, c.wavelength, 60.0);
+    m.irregularities = test::SineVerticalProfile(amplitude, c.wavelength, 60.0);
     LoadRecorder rec;
     const RunOutcome out = RunInProcess(m, DefaultRunParameters(m.run), TrackFlexibility::kRigid, &rec);
     ASSERT_TRUE(out.completed) << out.failure;
