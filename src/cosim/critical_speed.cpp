@@ -99,7 +99,9 @@ CriticalSpeedSearch BisectCriticalSpeedTwoAtATime(const CriticalSpeedSpec& spec,
     return std::make_pair(std::move(a), other.get());
   };
   double lo = spec.from, hi = spec.to;
-  auto [run_lo, run_hi] = two_runs(lo, hi);
+  // Plain variables, not a structured binding: clang 14 cannot capture those in a lambda.
+  std::pair<CriticalSpeedRun, CriticalSpeedRun> ends = two_runs(lo, hi);
+  CriticalSpeedRun run_lo = std::move(ends.first), run_hi = std::move(ends.second);
   if (EndsOutsideTheRange(spec, accept(run_lo), [&] { return accept(run_hi); }, &s)) return s;
   // The speculative run of the last round, if any.
   std::optional<CriticalSpeedRun> ahead;
