@@ -103,9 +103,13 @@ void DeclarePair(Archive* a, bool* right_given, const std::function<void(Archive
           .present = right_given});
 }
 
+/* Moduli of wheel and rail materials (steels ~2.1e11 Pa): outside this range the value is in the
+   wrong unit, not a material (200 Pa made a 10 kN wheel sink until the sweep failed, exit 1). */
+constexpr schema::Range kPlausibleModulus{1e9, 1e13, false, false};
+
 void DeclareMaterial(Archive* a, contact::ElasticMaterial* m) {
   a->Number({.key = "E", .value = &m->youngs_modulus, .noun = "a modulus", .unit = schema::SiUnit("Pa"),
-             .range = schema::Above(0.0), .doc = "Young's modulus"});
+             .range = kPlausibleModulus, .doc = "Young's modulus", .hint = "moduli are in Pa: 210 GPa is 2.1e11"});
   a->Number({.key = "nu", .value = &m->poisson_ratio, .noun = "a ratio", .range = schema::Within(0.0, 0.4999),
              .doc = "Poisson's ratio"});
 }
@@ -216,8 +220,8 @@ void DeclareConicity(Archive* a, ConicitySpec* c) {
             });
             m->Check("from", [c] {
               return c->amplitude_from > c->amplitude_to
-                         ? fmt::format("expected from <= to ({} mm), got {} mm", internal::FormatDouble(c->amplitude_to * 1e3),
-                                       internal::FormatDouble(c->amplitude_from * 1e3))
+                         ? fmt::format("expected from <= to ({:.6g} mm), got {:.6g} mm", c->amplitude_to * 1e3,
+                                       c->amplitude_from * 1e3)
                          : std::string();
             });
             m->Check("step", [c] {

@@ -1,6 +1,5 @@
-/// @file Bad input across the model-file kinds that are not contact cases (track model, multibody
-/// model, run file, irregularity records, --set values), run through the `ferro` program as a user
-/// would. Each row edits one shipped example (or gives a --set value) and expects exit code 2 with
+/// @file Bad input across the model-file kinds (track model, multibody model, run file, contact
+/// case, irregularity records, --set values), run through the `ferro` program as a user would. Each row edits one shipped example (or gives a --set value) and expects exit code 2 with
 /// a message that names the file and line of the edited text and the key path, and says what was
 /// expected. Guards against crashes, hangs, silent defaults and internal check messages
 /// ("condition … failed at src/…") reaching the user. The rows come from a mutation fuzzer's
@@ -109,6 +108,7 @@ constexpr const char* kPendulum = "examples/mbs-pendulum/pendulum.yaml";
 constexpr const char* kVehicle = "examples/mbs-bogie/vehicle.yaml";
 constexpr const char* kRun = "examples/manchester-vehicle1/run.yaml";
 constexpr const char* kRecord = "data/irregularities/example_vertical_profile.csv";
+constexpr const char* kCase = "examples/contact-manchester-a22/case.yaml";
 
 class BadInput : public ::testing::TestWithParam<Row> {};
 
@@ -279,6 +279,70 @@ INSTANTIATE_TEST_SUITE_P(
         Row{"run_vehicle_missing", kRun, E{{"model: vehicle.yaml", "model: no_such_vehicle.yaml"}}, "vehicle.model",
             "no_such_vehicle.yaml"},
         Row{"run_extent_typo", kRun, E{{"extent: window", "extent: windw"}}, "track.extent", "did you mean 'window'"},
+        /* Contact case (`ferro contact`, `ferro conicity`): ranges, counts, enums, plausibility. */
+        Row{"case_back_to_back_negative", kCase, E{{"back_to_back_mm: 1360", "back_to_back_mm: -1360"}},
+            "wheelset.back_to_back_mm", "expected a distance in mm > 0", "contact"},
+        Row{"case_gauge_zero", kCase, E{{"gauge_mm: 1435", "gauge_mm: 0"}}, "track.gauge_mm", "expected a gauge in mm > 0",
+            "contact"},
+        Row{"case_gauge_depth_80", kCase, E{{"gauge_depth_mm: 14", "gauge_depth_mm: 80"}}, "track.gauge_depth_mm",
+            "within (0, 50]", "contact"},
+        Row{"case_inclination_1_0", kCase, E{{"inclination: \"1:40\"}\n    right", "inclination: \"1:0\"}\n    right"}},
+            "track.rails.left.inclination", "a ratio such as \"1:40\"", "contact"},
+        Row{"case_radius_negative", kCase, E{{"nominal_radius_mm: 460}\n    right", "nominal_radius_mm: -460}\n    right"}},
+            "wheelset.wheels.left.nominal_radius_mm", "expected a radius in mm > 0", "contact"},
+        Row{"case_profile_missing", kCase,
+            E{{"left: {profile: ../../data/profiles/S1002.csv", "left: {profile: ../../data/profiles/missing.csv"}},
+            "wheelset.wheels.left.profile", "expected an existing file", "contact"},
+        Row{"case_E_200_Pa", kCase, E{{"wheel_material: {E: 2.0992e11", "wheel_material: {E: 200"}},
+            "contact.wheel_material.E", "moduli are in Pa", "contact"},
+        Row{"case_E_nan", kCase, E{{"wheel_material: {E: 2.0992e11", "wheel_material: {E: .nan"}},
+            "contact.wheel_material.E", "got '.nan'", "contact"},
+        Row{"case_nu_0_7", kCase, E{{"nu: 0.28}\n  rail", "nu: 0.7}\n  rail"}}, "contact.wheel_material.nu",
+            "within [0, 0.4999]", "contact"},
+        Row{"case_damping_law_typo", kCase, E{{"normal_damping: lankarani_nikravesh", "normal_damping: lankarani"}},
+            "contact.normal_damping", "expected one of {none, lankarani_nikravesh", "contact"},
+        Row{"case_restitution_1_5", kCase, E{{"restitution: 0.9", "restitution: 1.5"}}, "contact.restitution",
+            "within (0, 1]", "contact"},
+        Row{"case_creep_model_typo", kCase, E{{"creep_model: fastsim", "creep_model: fastsimm"}}, "contact.creep_model",
+            "did you mean 'fastsim'", "contact"},
+        Row{"case_friction_20", kCase, E{{"friction: 0.3", "friction: 20"}}, "contact.friction", "within [0, 10]",
+            "contact"},
+        Row{"case_unknown_key", kCase, E{{"friction: 0.3", "frictoin: 0.3"}}, "contact",
+            "unknown key 'frictoin' (did you mean 'friction'?)", "contact"},
+        Row{"case_duplicate_key", kCase, E{{"friction: 0.3", "friction: 0.3\n  friction: 0.4"}}, "contact.friction",
+            "duplicate key 'friction'", "contact", "", "friction: 0.4"},
+        Row{"case_fastsim_grid_1e5", kCase, E{{"friction: 0.3", "friction: 0.3\n  fastsim: {nx: 100000, ny: 20}"}},
+            "contact.fastsim.nx", "within [2, 1000]", "contact", "", "fastsim: {nx"},
+        Row{"case_normal_model_typo", kCase, E{{"friction: 0.3", "friction: 0.3\n  normal_model: herz"}},
+            "contact.normal_model", "did you mean 'hertz'", "contact", "", "normal_model: herz"},
+        Row{"case_kp_epsilon_5", kCase,
+            E{{"friction: 0.3", "friction: 0.3\n  normal_model: kik_piotrowski\n  kik_piotrowski: {epsilon: 5}"}},
+            "contact.kik_piotrowski.epsilon", "within (0, 1]", "contact", "", "kik_piotrowski: {epsilon"},
+        Row{"case_profile_format_typo", kCase,
+            E{{"left: {profile: ../../data/profiles/60E1.csv,", "left: {profile: ../../data/profiles/60E1.csv, format: xyz,"}},
+            "track.rails.left.format", "expected one of {auto, csv, en15302, simpack}", "contact"},
+        Row{"case_wheel_load_negative", kCase, E{{"wheel_load: 10000", "wheel_load: -1"}}, "sweep.wheel_load",
+            "expected a load in N > 0", "contact"},
+        Row{"case_wheel_load_inf", kCase, E{{"wheel_load: 10000", "wheel_load: .inf"}}, "sweep.wheel_load", "got '.inf'",
+            "contact"},
+        Row{"case_speed_zero", kCase, E{{"speed: 2\n", "speed: 0\n"}}, "sweep.speed", "expected a speed in m/s > 0",
+            "contact"},
+        Row{"case_sweep_step_1e_9", kCase, E{{"step: 0.5}\n  yaw", "step: 1e-9}\n  yaw"}}, "sweep.lateral_mm.step",
+            "expected at most 100000 sweep steps", "contact"},
+        Row{"case_sweep_to_below_from", kCase, E{{"{from: 0, to: 10, step: 0.5}", "{from: 0, to: -5, step: 0.5}"}},
+            "sweep.lateral_mm.to", "expected to >= from", "contact"},
+        Row{"case_yaw_500", kCase, E{{"yaw_mrad: {from: 0, to: 24}", "yaw_mrad: {from: 0, to: 500}"}}, "sweep.yaw_mrad.to",
+            "within [-200, 200]", "contact"},
+        Row{"case_conicity_range_100", kCase, E{{"lateral_range_mm: 10", "lateral_range_mm: 100"}},
+            "conicity.lateral_range_mm", "within (0, 30]", "conicity"},
+        Row{"case_conicity_step_1e_12", kCase, E{{"lateral_step_mm: 0.1", "lateral_step_mm: 1e-12"}},
+            "conicity.lateral_step_mm", "expected at most 100000 Δr(y) points on each side", "conicity"},
+        Row{"case_amplitude_step_1e_9", kCase, E{{"to: 8, step: 0.5}", "to: 8, step: 1e-9}"}}, "conicity.amplitudes_mm.step",
+            "expected at most 10000 amplitudes", "conicity"},
+        Row{"case_amplitude_from_above_to", kCase, E{{"{from: 0.5, to: 8", "{from: 9, to: 8"}},
+            "conicity.amplitudes_mm.from", "expected from <= to (8 mm), got 9 mm", "conicity"},
+        Row{"case_amplitude_beyond_range", kCase, E{{"to: 8, step: 0.5}", "to: 20, step: 0.5}"}},
+            "conicity.amplitudes_mm.to", "expected an amplitude <= lateral_range_mm (10 mm), got 20 mm", "conicity"},
         /* --set values (located at <--set>). */
         Row{"set_rail_E_200", kTrack, E{}, "rail_types.UIC60.E", "got '200'", "check", "--set rail_types.UIC60.E=200"},
         Row{"set_nodes_1e8", kTrack, E{}, "sleeper_types.Sleeper1.rail_nodes_between_sleepers", "within [0, 1000]", "check",
