@@ -162,6 +162,11 @@ ChildExit ChildProcess::WaitOrKill(double timeout_s) {
                           pid_, timeout_s));
 }
 
+ChildExit ChildProcess::Wait() {
+  if (!reaped_) Reap(0);
+  return exit_;
+}
+
 ChildExit ChildProcess::Kill(int signal) {
   if (!reaped_ && !Reap(WNOHANG)) {
     ::kill(pid_, signal);

@@ -69,6 +69,10 @@ class ChildProcess {
   /// @throws ferro::Error naming the program if it had to be killed.
   ChildExit WaitOrKill(double timeout_s);
 
+  /// Waits, however long it takes, for the child to end (a plot script, a CalculiX job) and
+  /// returns how it ended.
+  ChildExit Wait();
+
   /// Sends `signal` (default SIGKILL) to the child if it is still running, then, for SIGKILL,
   /// reaps it. Returns how it ended (for another signal: the state so far).
   ChildExit Kill(int signal = SIGKILL);

@@ -420,11 +420,7 @@ cosim::ChildExit RunCcxJob(const std::string& ccx, const fs::path& dir, const st
     options.log_file = log_path.string();
     options.working_directory = dir.string();
     options.environment = {fmt::format("OMP_NUM_THREADS={}", std::max(1, threads))};
-    cosim::ChildProcess child = cosim::ChildProcess::Spawn(ccx, {"-i", job}, options);
-    cosim::ChildExit exit;
-    while (!child.WaitFor(1.0, &exit)) {
-    }
-    return exit;
+    return cosim::ChildProcess::Spawn(ccx, {"-i", job}, options).Wait();
   } catch (const Error& e) {
     std::ofstream(log_path, std::ios::app) << "*ERROR ferro: " << e.what() << "\n";
     cosim::ChildExit exit;

@@ -22,12 +22,8 @@ bool RunPlotScript(const PlotRequest& request) {
   args.insert(args.end(), request.args.begin(), request.args.end());
   std::string how;
   try {
-    cosim::ChildProcess child = cosim::ChildProcess::Spawn(kPythonInterpreter, args);
-    cosim::ChildExit exit;
-    // No time limit: a long run's plots take as long as they take; the loop only keeps the
-    // wait interruptible by the child's own end.
-    while (!child.WaitFor(1.0, &exit)) {
-    }
+    // No time limit: a long run's plots take as long as they take.
+    const cosim::ChildExit exit = cosim::ChildProcess::Spawn(kPythonInterpreter, args).Wait();
     if (exit.ok()) return true;
     how = fmt::format("{} {}", request.script, exit.Describe());
   } catch (const std::exception& e) {
