@@ -1,11 +1,11 @@
 #!/usr/bin/env python3
 """The realistic-track scenario matrix (examples/realistic-track/README.md): both vehicles on the
 straight and on R = 3000, 1000, 600 and 300 m curves with cant and clothoids, ERRI B176 low and
-high irregularities and measured-like records (R = 1000 m), 50 to 200 km/h, rigid track (and, with --flexible, a few runs on the FE
+high irregularities and measured-like records (R = 1000 m), 50 to 200 km/h, rigid track (and, with --flexible, ten runs on the FE
 track). Every run must complete without a derailment and with physically possible forces.
 
   /usr/bin/python3 scripts/run_scenario_matrix.py [--ferro build/src/cli/ferro] [--out out/scenario-matrix]
-      [--subset quick|full] [--flexible] [--convergence] [--jobs 2]
+      [--subset quick|full|flexible] [--flexible] [--convergence] [--jobs 2]
 
 Writes OUT/matrix.csv and OUT/matrix.md (one row per run: inputs, wall time, maxima, checks) and
 each run's folder; exits 1 if a run fails or a result is implausible (wheel load above 4 Q0,
@@ -47,7 +47,15 @@ SPECTRA = ["db_low", "db_high"]
 # car is placed rigidly on the track frame at start_s, so every run starts on the straight).
 QUICK = [("manchester-vehicle1", "curve-r300.yaml", 80, 70, 6.0, "db_high"),
          ("alfa-pendular", "curve-r1000.yaml", 140, 70, 5.0, "db_low")]
-FLEXIBLE = [("manchester-vehicle1", "curve-r1000.yaml", 140, 70, 1.5, "db_low")]
+# On the FE track (a 60 m travelling window, docs/cosim.md section 2a): the straight and every
+# curve at a design speed, both vehicles, each run as long as its rigid-track twin (minutes each).
+FLEXIBLE = [(vehicle, track, speed, start, duration, spectrum)
+            for vehicle in VEHICLES
+            for track, speed, start, duration, spectrum in [("straight.yaml", 200, 20, 8, "db_high"),
+                                                            ("curve-r3000.yaml", 200, 70, 8, "db_low"),
+                                                            ("curve-r1000.yaml", 140, 70, 10, "db_low"),
+                                                            ("curve-r600.yaml", 120, 70, 10, "db_low"),
+                                                            ("curve-r300.yaml", 80, 70, 10, "db_low")]]
 
 
 def run_one(ferro, out, vehicle, track, speed, start, duration, spectrum, flexibility="rigid", extra=()):
@@ -151,7 +159,8 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--ferro", default=str(ROOT / "build" / "src" / "cli" / "ferro"))
     ap.add_argument("--out", default=str(ROOT / "out" / "scenario-matrix"))
-    ap.add_argument("--subset", choices=["quick", "full"], default="full")
+    ap.add_argument("--subset", choices=["quick", "full", "flexible"], default="full",
+                    help="flexible: only the runs on the FE track (as --flexible adds them to the others)")
     ap.add_argument("--flexible", action="store_true", help="add the flexible-track runs (slow: minutes each)")
     ap.add_argument("--convergence", action="store_true", help="the refinement study of one scenario")
     ap.add_argument("--jobs", type=int, default=2)
@@ -169,6 +178,8 @@ def main():
             jobs.append((*base[:5], base[5], "rigid", v))
     elif a.subset == "quick":
         jobs = [(*q, "rigid", ()) for q in QUICK]
+    elif a.subset == "flexible":
+        a.flexible = True
     else:
         for veh in a.vehicles:
             for track, speed, start, duration in SCENARIOS:

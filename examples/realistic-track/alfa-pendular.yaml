@@ -26,9 +26,10 @@ contact: contact-alfa-pendular.yaml
 track:
   model: curve-r1000.yaml
   run_on: [rigid]
-  # The FE track on a curve is integrated whole (the travelling window serves straight, smooth
-  # track only): about 100 times slower than the rigid track.
-  extent: whole
+  # The FE track (--track flexible): a 60 m window of it travels with the car, on the curve and
+  # the irregularities as on straight track (docs/cosim.md section 2a); `whole` integrates every
+  # element of the 690 m track instead (about 10 times slower).
+  extent: window
   rail_axis_depth_mm: 91.05
 
 run:

@@ -25,7 +25,7 @@ enum class Deployment {
 /// The FE track used under the vehicle.
 enum class FlexibleTrackExtent {
   kWholeTrack,  ///< Every sleeper of the track model is integrated at every step.
-  kWindow,      ///< A window of the track travelling with the vehicle (straight, uniform track).
+  kWindow,      ///< A window of the track's structure travelling with the vehicle (any track of one track type; docs/cosim.md §2a).
 };
 
 /// Rigid track's rails as a mass on spring–dampers under each wheel, moving with it (the "track

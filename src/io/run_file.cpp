@@ -77,7 +77,7 @@ void DeclareTrack(Archive* a, RunFileSpec* spec, const std::string* base_dir) {
   a->List(run_on);
   schema::Choice<cosim::FlexibleTrackExtent>(a, "extent", &run.extent, {{"window", cosim::FlexibleTrackExtent::kWindow},
                                                                          {"whole", cosim::FlexibleTrackExtent::kWholeTrack}},
-                                             "`window`: a window of the track travelling with the vehicle (straight, uniform track without irregularities); `whole`: every element of the track model");
+                                             "`window`: a window of the track's structure travelling with the vehicle, on straight or curved, smooth or irregular track of one track type (docs/cosim.md §2); `whole`: every element of the track model");
   a->Number({.key = "window_length", .value = &run.window_length, .noun = "a window length", .unit = schema::SiUnit("m"),
              .range = schema::Within(10.0, 1e4), .doc = "at least the wheelsets' span + 16 m"});
   a->Number({.key = "rail_axis_depth_mm", .value = &run.rail_axis_depth, .noun = "a depth", .unit = schema::kMillimetre,
@@ -246,31 +246,6 @@ RunFileSpec LoadRunFile(const std::string& path, const std::vector<Override>& ov
   return ParseRunFile(ss.str(), path, std::filesystem::path(path).parent_path().string(), overrides, diagnostics);
 }
 
-namespace {
-
-bool IsStraightUniform(const track::TrackSpec& s, std::string* why) {
-  for (const track::RailGeometrySpec* r : {&s.geometry.right, &s.geometry.left}) {
-    const auto& a = r->samples;
-    for (const auto& p : a) {
-      if (std::abs(p.p_W.y() - a.front().p_W.y()) > 1e-9 || std::abs(p.p_W.z() - a.front().p_W.z()) > 1e-9 ||
-          (p.t_W - Vec3::UnitX()).norm() > 1e-9) {
-        *why = "the track is not straight and level along x";
-        return false;
-      }
-    }
-  }
-  if (s.track_types.size() != 1) {
-    *why = "the track has more than one track type";
-    return false;
-  }
-  if (s.irregularities.present) {
-    *why = "the track has irregularities";
-    return false;
-  }
-  return true;
-}
-
-}  // namespace
 
 cosim::CoupledModel BuildCoupledModel(const RunFileSpec& spec, Diagnostics* diagnostics) {
   cosim::CoupledModel m;
@@ -339,24 +314,15 @@ cosim::CoupledModel BuildCoupledModel(const RunFileSpec& spec, Diagnostics* diag
     if (!m.track_model) return m;
     if (run.extent == cosim::FlexibleTrackExtent::kWindow) {
       std::string why;
-      if (!IsStraightUniform(m.track_spec, &why)) {
+      const std::optional<track::TrackSpec> w = track::MakeTravellingWindowSpec(m.track_spec, run.window_length, &why);
+      if (!w) {
         diagnostics->Error(spec.sources.Where("track.extent", run.where), "track.extent",
-                           fmt::format("expected a straight, uniform track without irregularities for extent: window, "
-                                       "got a track where {}; hint: use track.extent: whole",
+                           fmt::format("expected a track of one track type for extent: window, got a track where {}; "
+                                       "hint: use track.extent: whole",
                                        why));
         return m;
       }
-      track::TrackSpec w = m.track_spec;
-      const auto& r0 = m.track_spec.geometry.right.samples.front().p_W;
-      const auto& l0 = m.track_spec.geometry.left.samples.front().p_W;
-      w.geometry = track::MakeStraightTrackGeometry(run.window_length, (l0 - r0).norm(), r0.z(), 10.0);
-      w.track_types.front().length = run.window_length;
-      w.track_types.front().first_sleeper.reset();
-      w.static_loads.clear();
-      w.dynamic_analysis.moving_loads.clear();
-      w.dynamic_analysis.output_points.clear();
-      w.dynamic_analysis.output_sleepers.clear();
-      m.window_model = track::TrackModel::Build(w, diagnostics);
+      m.window_model = track::TrackModel::Build(*w, diagnostics);
     }
   }
   return m;

@@ -9,6 +9,31 @@
 
 namespace ferro::track {
 
+std::optional<TrackSpec> MakeTravellingWindowSpec(const TrackSpec& track, double length, std::string* why) {
+  if (track.track_types.size() != 1) {
+    *why = fmt::format("the track has {} track types (the window must be uniform bay by bay)", track.track_types.size());
+    return std::nullopt;
+  }
+  const auto& right = track.geometry.right.samples;
+  const auto& left = track.geometry.left.samples;
+  if (right.empty() || left.empty()) {
+    *why = "the track has no rail geometry";
+    return std::nullopt;
+  }
+  TrackSpec w = track;
+  const Vec3& r0 = right.front().p_W;
+  const Vec3& l0 = left.front().p_W;
+  w.geometry = MakeStraightTrackGeometry(length, (l0 - r0).norm(), r0.z(), 10.0);
+  w.track_types.front().length = length;
+  w.track_types.front().first_sleeper.reset();
+  w.irregularities = IrregularitySetSpec{};
+  w.static_loads.clear();
+  w.dynamic_analysis.moving_loads.clear();
+  w.dynamic_analysis.output_points.clear();
+  w.dynamic_analysis.output_sleepers.clear();
+  return w;
+}
+
 TravellingWindow::TravellingWindow(const TrackModel& window, const DynamicAnalysisSpec& spec, double s_offset)
     : window_(&window), spec_(spec), s_offset_(s_offset) {
   const auto& sl = window.sleepers();
@@ -84,11 +109,20 @@ Vec6 TravellingWindow::SampleUnderLoad(size_t i) const {
 
 void TravellingWindow::Shift() {
   const DynamicState& st = integrator_.state();
+  // Each node takes the deviation from the undisturbed state (u_static, the window under gravity
+  // alone) of the node one bay ahead, and keeps its own undisturbed state: away from the ends
+  // u_static is the same one bay apart, but near the free ends it is not. The nodes entering at
+  // the front have no partner and keep their own state: the rails' deflection bowl reaches the
+  // window's ends (6 µm of 0.74 mm at 20 m on the paper's soft foundation), and setting them to
+  // u_static put a step of that size into the rails at every shift, which rang in the rails'
+  // stiff rotations (1.5e-3 rad at the first iteration of every later step, 1.7 more iterations
+  // per step in the Manchester vehicle 1 run).
   for (size_t i = 0; i < source_dof_.size(); ++i) {
     const int j = source_dof_[i];
-    su_[static_cast<Eigen::Index>(i)] = j >= 0 ? st.u[j] : u_static_[static_cast<Eigen::Index>(i)];
-    sv_[static_cast<Eigen::Index>(i)] = j >= 0 ? st.u_dot[j] : 0.0;
-    sa_[static_cast<Eigen::Index>(i)] = j >= 0 ? st.u_ddot[j] : 0.0;
+    const auto ii = static_cast<Eigen::Index>(i);
+    su_[ii] = j >= 0 ? u_static_[ii] + (st.u[j] - u_static_[j]) : st.u[ii];
+    sv_[ii] = j >= 0 ? st.u_dot[j] : st.u_dot[ii];
+    sa_[ii] = j >= 0 ? st.u_ddot[j] : st.u_ddot[ii];
   }
   s_offset_ += bay_;
   sf_.setZero();

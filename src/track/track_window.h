@@ -6,19 +6,43 @@
 /// are unchanged (one factorisation serves every position), and the state is shifted by one
 /// bay's DOFs:
 /// <pre>
-///   x_new[i] = x_old[j(i)],   p_j = p_i + a·t   (the node one bay ahead, i.e. the same point of the track)
-///   x_new[i] = (u_static[i], 0, 0)   for the bay entering at the front (undisturbed track)
+///   u_new[i] = u_static[i] + (u_old[j] − u_static[j]),   u̇, ü_new[i] = u̇, ü_old[j],
+///        p_j = p_i + a·t   (the node one bay ahead, i.e. the same point of the track)
+///   x_new[i] = x_old[i]   for the bay entering at the front (no node one bay ahead)
 /// </pre>
+/// with u_static the window under gravity alone: its free-end shape stays with the nodes near
+/// the ends, and the entering bay keeps its state so that the rails stay smooth where the
+/// deflection bowl reaches the window's front.
 /// Assumptions (checked at construction): a straight, uniform window whose every node has a
 /// partner one bay ahead except in the front bay. Error versus the full track: the window's free
 /// ends; with ≥ 30 m on each side and realistic damping it is below 1e-3 under the loads
 /// (tests/track/track_window_test.cpp).
 
+#include <optional>
+#include <string>
 #include <vector>
 
 #include "track/track_dynamics.h"
+#include "track/track_spec.h"
 
 namespace ferro::track {
+
+/// The model spec of a travelling window for `track`: `length` m of its (single) track type on
+/// a straight, level line along +x with the track's rail distance, without the track's
+/// irregularities, static loads, moving loads and output points.
+///
+/// On a curved, canted or irregular track the window is the track's structure in the track frame
+/// T (x along the centreline's arc length s, y in the track plane, z normal to it): the
+/// co-simulation exchanges the rail's deviation from its nominal place in T, and the vehicle
+/// adds it to the curve's geometry and the irregularities at each wheel (docs/cosim.md §2).
+/// What the window leaves out: the coupling of the rails' vertical and lateral bending through
+/// the plan curvature (of order L_c/R with L_c ≈ 1 m the rail's characteristic length: 0.3 % at
+/// R = 300 m), the component g·sin φ of the track's own weight in the canted plane (the window's
+/// weight acts along −z of T), the extra length of the outer rail (b/(2R)) and gauge widening;
+/// tests/cosim/window_on_curve_test.cpp measures their effect against the whole curved FE track.
+/// Returns nullopt and the reason in `why` if the track has more than one track type (the window
+/// must be uniform bay by bay).
+std::optional<TrackSpec> MakeTravellingWindowSpec(const TrackSpec& track, double length, std::string* why);
 
 class TravellingWindow {
  public:

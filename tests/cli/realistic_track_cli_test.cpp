@@ -52,4 +52,23 @@ TEST(RealisticTrack, QuickScenarioMatrixCompletesWithPhysicallyPossibleForces) {
   fs::remove_all(out);
 }
 
+TEST(RealisticTrack, FlexibleTrackWindowRunsOnTheIrregularCurve) {
+  // The FE track's travelling window on the curved, canted, irregular track (docs/cosim.md §2a):
+  // the shipped realistic-track run with --track flexible, 0.4 s from the straight. Before, the
+  // window was refused there (exit 2: "expected a straight, uniform track without
+  // irregularities") and the whole 690 m track had to be integrated, 5 times slower.
+  const fs::path out = fs::temp_directory_path() / ("ferro-realistic-flexible-" + std::to_string(::getpid()));
+  fs::remove_all(out);
+  const ferro::test::RunResult r = ferro::test::RunFerro(
+      "run " + std::string(FERRO_SOURCE_DIR) + "/examples/realistic-track/manchester-vehicle1.yaml --out " +
+      out.string() + " --track flexible --set run.duration=0.4 --set run.skip_time=0.1 --quiet --no-plots");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("flexible: completed at t = 0.400 s"), std::string::npos) << r.output;
+  std::ifstream summary(out / "flexible" / "summary.json");
+  std::stringstream text;
+  text << summary.rdbuf();
+  EXPECT_NE(text.str().find("\"completed\": true"), std::string::npos) << text.str().substr(0, 400);
+  fs::remove_all(out);
+}
+
 }  // namespace

@@ -149,11 +149,40 @@ TEST(RailBody, TheWheelsetIsSeatedOnTheRailBodiesStaticDeflection) {
   EXPECT_NEAR(sag, sag_expected, kSagRelTol * sag_expected * ferro::test::TolScale());
 }
 
+/* The wheelset of the tests above (1500 kg, conical wheels, no normal damping) at V over a
+   dipped joint at s = 30 m: the vertical profile of both rails falls at slope α over d = 12 m into
+   the joint and rises again (a slope change of 2α at the joint, sampled every 5 mm), rigid track
+   with rail bodies, outputs every 20 µs. Returns the model run and the joint's time. */
+double RunOverADippedJoint(double V, double alpha, CoupledModel* m, LoadRecorder* rec) {
+  const double d = 12.0, s_joint = 30.0;
+  *m = test::FreeWheelsetModel(test::ConeSetup(), 1500.0, V, (s_joint + 4.0 - 10.0) / V);
+  m->run.initial_lateral_offset = 0.0;
+  m->run.track_time_step = 2e-5;
+  m->run.output_every = 1;
+  m->contact_parameters.normal.law = contact::NormalDampingLaw::kNone;
+  track::IrregularitySetSpec spec;
+  spec.present = true;
+  track::MeasuredIrregularitySpec r;
+  r.component = track::IrregularityComponent::kVerticalProfile;
+  for (int k = 0; k <= 12000; ++k) {
+    const double s = 0.005 * k;
+    r.s.push_back(s);
+    r.value.push_back(std::abs(s - s_joint) < d ? -alpha * (d - std::abs(s - s_joint)) : 0.0);
+  }
+  spec.measured.push_back(r);
+  Diagnostics diag;
+  m->irregularities = track::IrregularityField::Build(spec, 0.0, 60.0, &diag);
+  EXPECT_FALSE(diag.has_errors());
+  const RunOutcome out = RunInProcess(*m, DefaultRunParameters(m->run), TrackFlexibility::kRigid, rec);
+  EXPECT_TRUE(out.completed) << out.failure;
+  EXPECT_EQ(rec->rail_z.size(), rec->t.size());
+  return (s_joint - m->run.start_s) / V;
+}
+
 TEST(RailBody, P2ForceAtADippedJointFollowsJenkinsFormula) {
-  // The wheelset (unsprung mass M_u = 750 kg per wheel, P0 = 7.36 kN) at V over a dipped joint:
-  // the vertical profile of both rails falls at slope α over d = 3 m into the joint and rises
-  // again (total angle change 2α at the joint). Jenkins et al. (1974) for the track mass M_t,
-  // stiffness K_t and damping C_t under the wheel (the rail body):
+  // The wheelset (unsprung mass M_u = 750 kg per wheel, P0 = 7.36 kN) at V over a dipped joint
+  // (RunOverADippedJoint). Jenkins et al. (1974) for the track mass M_t, stiffness K_t and damping
+  // C_t under the wheel (the rail body):
   //   P2 = P0 + 2α V √(M_u/(M_u + M_t)) [1 − C_t π / (4 √(K_t (M_u + M_t)))] √(K_t M_u).
   // Jenkins' P2 is the force of the P2 mode on the track (the rail mass and wheel moving
   // together on K_t, C_t after the joint's velocity step 2αV has been shared by momentum): here
@@ -165,33 +194,14 @@ TEST(RailBody, P2ForceAtADippedJointFollowsJenkinsFormula) {
   // series (the wheel hands its momentum to the rail mass through the P1 mode over ~1 ms, not at
   // once). Tolerance 15 %: the formula's own idealisation, not our numerics (checked to 0.3 % by
   // the frequency response above).
-  const double alpha = 2e-4, d = 12.0, s_joint = 30.0;
+  const double alpha = 2e-4;
   for (const double V : {20.0, 30.0}) {
-    CoupledModel m = test::FreeWheelsetModel(test::ConeSetup(), 1500.0, V, (s_joint + 4.0 - 10.0) / V);
-    m.run.initial_lateral_offset = 0.0;
-    m.run.track_time_step = 2e-5;
-    m.run.output_every = 1;
-    m.contact_parameters.normal.law = contact::NormalDampingLaw::kNone;
-    track::IrregularitySetSpec spec;
-    spec.present = true;
-    track::MeasuredIrregularitySpec r;
-    r.component = track::IrregularityComponent::kVerticalProfile;
-    for (int k = 0; k <= 12000; ++k) {
-      const double s = 0.005 * k;
-      r.s.push_back(s);
-      r.value.push_back(std::abs(s - s_joint) < d ? -alpha * (d - std::abs(s - s_joint)) : 0.0);
-    }
-    spec.measured.push_back(r);
-    Diagnostics diag;
-    m.irregularities = track::IrregularityField::Build(spec, 0.0, 60.0, &diag);
-    ASSERT_FALSE(diag.has_errors());
+    CoupledModel m;
     LoadRecorder rec;
-    const RunOutcome out = RunInProcess(m, DefaultRunParameters(m.run), TrackFlexibility::kRigid, &rec);
-    ASSERT_TRUE(out.completed) << out.failure;
+    const double t_joint = RunOverADippedJoint(V, alpha, &m, &rec);
+    if (HasFailure()) return;
     const double q0 = rec.q.front();
-    const double t_joint = (s_joint - m.run.start_s) / V;
     const RailBodySpec& rb = m.run.rail_body;
-    ASSERT_EQ(rec.rail_z.size(), rec.t.size());
     double p2 = 0.0;
     for (size_t i = 0; i < rec.t.size(); ++i)
       if (rec.t[i] > t_joint && rec.t[i] < t_joint + 20e-3)
@@ -203,6 +213,71 @@ TEST(RailBody, P2ForceAtADippedJointFollowsJenkinsFormula) {
     std::printf("  V = %.0f m/s, 2α = %.1e rad: P2 − P0 = %.0f N, Jenkins %.0f N (%+.1f %%)\n", V, 2.0 * alpha, p2 - q0,
                 jenkins - q0, 100.0 * ((p2 - q0) / (jenkins - q0) - 1.0));
     EXPECT_NEAR((p2 - q0) / (jenkins - q0), 1.0, 0.15 * ferro::test::TolScale()) << "V = " << V;
+  }
+}
+
+/* The linear wheel – Hertz spring – rail body system after the joint, integrated by RK4 (1 µs):
+   wheel w (mass M_u, up +), rail body z (mass m, spring k_t, damper c_t to the ground), contact
+   force change ΔP = k_H (z + r − w) with the profile r rising at αV after the joint; at the joint
+   the wheel runs down the slope in the steady state (w = r, ẇ = −αV, z = ż = 0). Returns the
+   largest ΔP within `window` s. */
+double LinearP1(double M_u, double k_H, double m, double k_t, double c_t, double alpha, double V, double window) {
+  using State = Eigen::Vector4d;  // w, ẇ, z, ż; r(0) = 0 at the joint
+  const auto rate = [&](double t, const State& x) {
+    const double dP = k_H * (x[2] + alpha * V * t - x[0]);
+    return State(x[1], dP / M_u, x[3], (-dP - k_t * x[2] - c_t * x[3]) / m);
+  };
+  State x(0.0, -alpha * V, 0.0, 0.0);
+  const double h = 1e-6;
+  double peak = 0.0;
+  for (double t = 0.0; t < window; t += h) {
+    const State k1 = rate(t, x), k2 = rate(t + h / 2, x + h / 2 * k1), k3 = rate(t + h / 2, x + h / 2 * k2),
+                k4 = rate(t + h, x + h * k3);
+    x += h / 6 * (k1 + 2 * k2 + 2 * k3 + k4);
+    peak = std::max(peak, k_H * (x[2] + alpha * V * (t + h) - x[0]));
+  }
+  return peak;
+}
+
+TEST(RailBody, P1ForceAtADippedJointFollowsJenkinsFormula) {
+  // The P1 force: the high-frequency peak of the contact force right after the joint, as the
+  // wheel's velocity step 2αV against the rail is taken up by the Hertz spring k_H between the
+  // unsprung mass M_u and the track mass m_t (Jenkins et al. 1974):
+  //   P1 = P0 + 2α V √(k_H m_t / (1 + m_t/M_u)),
+  // the peak of the two masses on the spring alone (the track's spring and damper act too slowly
+  // to matter within the P1 quarter period, 0.6 ms here). k_H = 3P0/(2δ0), linearised at the
+  // static load; 2α = 1e-4 keeps P1 − P0 under 10 % of P0 (Hertz nearly linear).
+  // The same three-element system with the rail body's spring and damper kept, integrated here
+  // (LinearP1), is the tight check of our numerics; with k_t = c_t = 0 it must give Jenkins'
+  // closed form (a check of LinearP1 itself).
+  // Measured (2026-12-25): P1 − P0 +1.5 % (20 m/s) and +1.4 % (30 m/s) from the linear model
+  // (the 5 mm sampling rounds the kink over 0.25 ms, the Hertz law is not quite linear:
+  // tolerance 2 %); the linear model is 4.5 % above Jenkins' form, because the rail body's
+  // k_t = 150 MN/m is not small beside this soft contact's k_H = 381 MN/m (the formula assumes
+  // k_t ≪ k_H: on S1002/60E1 under 75 kN k_H ≈ 1.4 GN/m); measured against Jenkins +6.0 % and
+  // +5.9 %: tolerance 8 % (the 4.5 % idealisation and the 2 % above).
+  const double alpha = 5e-5;
+  for (const double V : {20.0, 30.0}) {
+    CoupledModel m;
+    LoadRecorder rec;
+    const double t_joint = RunOverADippedJoint(V, alpha, &m, &rec);
+    if (HasFailure()) return;
+    const double q0 = rec.q.front(), k_H = 1.5 * q0 / rec.penetration.front();
+    const RailBodySpec& rb = m.run.rail_body;
+    const double M_u = 750.0, window = 2e-3;
+    double p1 = 0.0;
+    for (size_t i = 0; i < rec.t.size(); ++i)
+      if (rec.t[i] > t_joint && rec.t[i] < t_joint + window) p1 = std::max(p1, rec.q[i]);
+    const double jenkins = 2.0 * alpha * V * std::sqrt(k_H * rb.mass / (1.0 + rb.mass / M_u));
+    const double linear =
+        LinearP1(M_u, k_H, rb.mass, rb.vertical_stiffness, rb.vertical_damping, alpha, V, window);
+    std::printf("  V = %.0f m/s, 2α = %.1e rad, k_H = %.3g N/m: P1 − P0 = %.1f N; Jenkins %.1f N (%+.2f %%); "
+                "linear model %.1f N (%+.2f %%; without k_t, c_t %.1f N)\n",
+                V, 2.0 * alpha, k_H, p1 - q0, jenkins, 100.0 * ((p1 - q0) / jenkins - 1.0), linear,
+                100.0 * ((p1 - q0) / linear - 1.0), LinearP1(M_u, k_H, rb.mass, 0.0, 0.0, alpha, V, window));
+    EXPECT_NEAR(LinearP1(M_u, k_H, rb.mass, 0.0, 0.0, alpha, V, window) / jenkins, 1.0, 1e-6);
+    EXPECT_NEAR((p1 - q0) / linear, 1.0, 0.02 * ferro::test::TolScale()) << "V = " << V;
+    EXPECT_NEAR((p1 - q0) / jenkins, 1.0, 0.08 * ferro::test::TolScale()) << "V = " << V;
   }
 }
 
