@@ -49,13 +49,17 @@ QUICK = [("manchester-vehicle1", "curve-r300.yaml", 80, 70, 6.0, "db_high"),
          ("alfa-pendular", "curve-r1000.yaml", 140, 70, 5.0, "db_low")]
 # On the FE track (a 60 m travelling window, docs/cosim.md section 2a): the straight and every
 # curve at a design speed, both vehicles, each run as long as its rigid-track twin (minutes each).
-FLEXIBLE = [(vehicle, track, speed, start, duration, spectrum)
+# On R = 300 m the leading wheels are in flange contact throughout, and the exchange step is
+# halved: at 1e-4 s the rail's torsion under the flange force makes the coupled iterations fail
+# to converge (both vehicles, after 4-5 s); at 5e-5 s both complete.
+FLEXIBLE = [(vehicle, track, speed, start, duration, spectrum, extra)
             for vehicle in VEHICLES
-            for track, speed, start, duration, spectrum in [("straight.yaml", 200, 20, 8, "db_high"),
-                                                            ("curve-r3000.yaml", 200, 70, 8, "db_low"),
-                                                            ("curve-r1000.yaml", 140, 70, 10, "db_low"),
-                                                            ("curve-r600.yaml", 120, 70, 10, "db_low"),
-                                                            ("curve-r300.yaml", 80, 70, 10, "db_low")]]
+            for track, speed, start, duration, spectrum, extra in [
+                ("straight.yaml", 200, 20, 8, "db_high", ()),
+                ("curve-r3000.yaml", 200, 70, 8, "db_low", ()),
+                ("curve-r1000.yaml", 140, 70, 10, "db_low", ()),
+                ("curve-r600.yaml", 120, 70, 10, "db_low", ()),
+                ("curve-r300.yaml", 80, 70, 10, "db_low", ("run.time_step=5.0e-5",))]]
 
 
 def run_one(ferro, out, vehicle, track, speed, start, duration, spectrum, flexibility="rigid", extra=()):
@@ -164,8 +168,8 @@ def main():
     ap.add_argument("--flexible", action="store_true", help="add the flexible-track runs (slow: minutes each)")
     ap.add_argument("--convergence", action="store_true", help="the refinement study of one scenario")
     ap.add_argument("--jobs", type=int, default=2)
-    ap.add_argument("--vehicles", nargs="+", choices=VEHICLES, default=VEHICLES, help="full matrix: these vehicles only")
-    ap.add_argument("--tracks", nargs="+", default=None, help="full matrix: these track files only (e.g. curve-r300.yaml)")
+    ap.add_argument("--vehicles", nargs="+", choices=VEHICLES, default=VEHICLES, help="full matrix and flexible runs: these vehicles only")
+    ap.add_argument("--tracks", nargs="+", default=None, help="full matrix and flexible runs: these track files only (e.g. curve-r300.yaml)")
     a = ap.parse_args()
     out = pathlib.Path(a.out).resolve()
     out.mkdir(parents=True, exist_ok=True)
@@ -191,7 +195,8 @@ def main():
                 if not a.tracks or track in a.tracks:
                     jobs.append((veh, track, speed, start, duration, "measured", "rigid", ()))
     if a.flexible:
-        jobs += [(*f, "flexible", ()) for f in FLEXIBLE]
+        jobs += [(*f[:6], "flexible", f[6]) for f in FLEXIBLE
+                 if (not a.tracks or f[1] in a.tracks) and f[0] in a.vehicles]
     rows = []
     with concurrent.futures.ThreadPoolExecutor(max_workers=max(1, a.jobs)) as pool:
         futures = [pool.submit(run_one, a.ferro, out, *j) for j in jobs]

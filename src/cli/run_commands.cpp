@@ -116,10 +116,10 @@ std::string Where(const nlohmann::json& check, const char* key) {
 
 void PrintSummary(const std::string& label, const std::string& summary_json) {
   const auto j = nlohmann::json::parse(summary_json);
-  std::cout << fmt::format("{}: {} at t = {:.3f} s in {:.1f} s wall ({:.2f} × real time), {:.2f} track iterations/step\n",
-                           label, j["completed"].get<bool>() ? "completed" : "STOPPED", Num(j, "t_end"),
-                           Num(j, "wall_seconds"), Num(j, "real_time_factor"),
-                           Num(j, "track_iterations_per_step"));
+  std::cout << fmt::format(
+      "{}: {} at t = {:.3f} s in {:.1f} s wall ({:.2f} × real time), {:.2f} track iterations/step ({:.2f} solves)\n",
+      label, j["completed"].get<bool>() ? "completed" : "STOPPED", Num(j, "t_end"), Num(j, "wall_seconds"),
+      Num(j, "real_time_factor"), Num(j, "track_iterations_per_step"), Num(j, "track_solves_per_step"));
   if (j.contains("failure")) std::cout << "  failure: " << j["failure"].get<std::string>() << "\n";
   // A value the run did not reach (no oscillation found, no sample after the skip time): "n/a", not "nan".
   const auto fixed = [](double v, int digits) {

@@ -332,6 +332,8 @@ RunOutcome RunVehicle(const CoupledModel& model, const RunParameters& parameters
     if (coupling != nullptr) coupling->RestoreState("track.", *resume);
     step = resume->Integer("run.step");
     outcome.track_iterations = resume->Integer("run.track_iterations");
+    // (A checkpoint written before the solves were counted has none.)
+    outcome.track_solves = resume->Has("run.track_solves") ? resume->Integer("run.track_solves") : 0;
     resume->GetBytes("run.last_track_step", &last);
     wall_before = resume->Number("run.wall_seconds");
     if (observer != nullptr) observer->RestoreState("observer.", *resume);
@@ -362,6 +364,7 @@ RunOutcome RunVehicle(const CoupledModel& model, const RunParameters& parameters
     if (coupling != nullptr) coupling->SaveState("track.", &a);
     a.PutInteger("run.step", step);
     a.PutInteger("run.track_iterations", outcome.track_iterations);
+    a.PutInteger("run.track_solves", outcome.track_solves);
     a.PutBytes("run.last_track_step", last);
     a.PutNumber("run.wall_seconds",
                 wall_before + std::chrono::duration<double>(std::chrono::steady_clock::now() - t_wall).count());
@@ -379,6 +382,7 @@ RunOutcome RunVehicle(const CoupledModel& model, const RunParameters& parameters
         vehicle.SetCurrentState(sample.state);
         last = coupling->Step(&vehicle, &x);
         outcome.track_iterations += last.iterations;
+        outcome.track_solves += last.solves;
       }
     }
     outcome.t_end = sample.state->t;

@@ -120,6 +120,7 @@ struct RunOutcome {
   double t_end{0.0};
   long steps{0};
   long track_iterations{0};
+  long track_solves{0};  ///< solves of the track's effective matrix (≤ iterations)
   long vehicle_rhs{0};
   double wall_seconds{0.0};
 };

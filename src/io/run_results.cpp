@@ -255,6 +255,7 @@ std::string RunResultWriter::Finish(const cosim::RunOutcome& outcome) {
   j["t_end"] = outcome.t_end;
   j["exchange_steps"] = outcome.steps;
   j["track_iterations_per_step"] = outcome.steps > 0 ? static_cast<double>(outcome.track_iterations) / outcome.steps : 0.0;
+  j["track_solves_per_step"] = outcome.steps > 0 ? static_cast<double>(outcome.track_solves) / outcome.steps : 0.0;
   j["vehicle_rhs_evaluations"] = outcome.vehicle_rhs;
   j["wall_seconds"] = outcome.wall_seconds;
   j["real_time_factor"] = outcome.t_end > 0 ? outcome.wall_seconds / outcome.t_end : 0.0;
