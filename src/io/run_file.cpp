@@ -77,7 +77,7 @@ void DeclareTrack(Archive* a, RunFileSpec* spec, const std::string* base_dir) {
   a->List(run_on);
   schema::Choice<cosim::FlexibleTrackExtent>(a, "extent", &run.extent, {{"window", cosim::FlexibleTrackExtent::kWindow},
                                                                          {"whole", cosim::FlexibleTrackExtent::kWholeTrack}},
-                                             "`window`: a window of the track's structure travelling with the vehicle, on straight or curved, smooth or irregular track of one track type (docs/cosim.md §2); `whole`: every element of the track model");
+                                             "`window`: a window of the track's structure travelling with the vehicle, on straight or curved, smooth or irregular track of one track type (docs/cosim.md §2a); `whole`: every element of the track model");
   a->Number({.key = "window_length", .value = &run.window_length, .noun = "a window length", .unit = schema::SiUnit("m"),
              .range = schema::Within(10.0, 1e4), .doc = "at least the wheelsets' span + 16 m"});
   a->Number({.key = "rail_axis_depth_mm", .value = &run.rail_axis_depth, .noun = "a depth", .unit = schema::kMillimetre,
@@ -245,7 +245,6 @@ RunFileSpec LoadRunFile(const std::string& path, const std::vector<Override>& ov
   ss << in.rdbuf();
   return ParseRunFile(ss.str(), path, std::filesystem::path(path).parent_path().string(), overrides, diagnostics);
 }
-
 
 cosim::CoupledModel BuildCoupledModel(const RunFileSpec& spec, Diagnostics* diagnostics) {
   cosim::CoupledModel m;
