@@ -7,6 +7,7 @@ function(ferro_add_test_dir dir deps labels)
     # Tests against analytical solutions carry the validation label wherever they live.
     if(_name MATCHES "on_foundation|mbs_simulator|contact_geometry|hertz|creep|wheel_rail_contact|en15302|kik_piotrowski")
       list(APPEND _labels validation)
+      list(REMOVE_DUPLICATES _labels)
     endif()
     ferro_add_test(${dir}_${_name} SOURCES ${_src} DEPS ${deps} LABELS "${_labels}")
     # Tests that run the `ferro` program need it built first.
