@@ -34,12 +34,13 @@ namespace ferro::track {
 /// On a curved, canted or irregular track the window is the track's structure in the track frame
 /// T (x along the centreline's arc length s, y in the track plane, z normal to it): the
 /// co-simulation exchanges the rail's deviation from its nominal place in T, and the vehicle
-/// adds it to the curve's geometry and the irregularities at each wheel (docs/cosim.md §2).
+/// adds it to the curve's geometry and the irregularities at each wheel (docs/cosim.md §2a).
 /// What the window leaves out: the coupling of the rails' vertical and lateral bending through
 /// the plan curvature (of order L_c/R with L_c ≈ 1 m the rail's characteristic length: 0.3 % at
 /// R = 300 m), the component g·sin φ of the track's own weight in the canted plane (the window's
-/// weight acts along −z of T), the extra length of the outer rail (b/(2R)) and gauge widening;
-/// tests/cosim/window_on_curve_test.cpp measures their effect against the whole curved FE track.
+/// weight acts along −z of T), the extra length of the outer rail (e/(2R), e the rail distance)
+/// and gauge widening; tests/cosim/window_on_curve_test.cpp measures their effect against the
+/// whole curved FE track.
 /// Returns nullopt and the reason in `why` if the track has more than one track type (the window
 /// must be uniform bay by bay).
 std::optional<TrackSpec> MakeTravellingWindowSpec(const TrackSpec& track, double length, std::string* why);
