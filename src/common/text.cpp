@@ -55,4 +55,9 @@ std::string JoinBraced(const std::vector<std::string>& items) {
   return out + "}";
 }
 
+std::string_view WithoutByteOrderMark(std::string_view text) {
+  constexpr std::string_view kBom = "\xEF\xBB\xBF";
+  return text.substr(0, kBom.size()) == kBom ? text.substr(kBom.size()) : text;
+}
+
 }  // namespace ferro

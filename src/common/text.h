@@ -19,4 +19,8 @@ std::optional<std::string> ClosestMatch(std::string_view word, const std::vector
 /// "{a, b, c}".
 std::string JoinBraced(const std::vector<std::string>& items);
 
+/// `text` without a leading UTF-8 byte-order mark (spreadsheets write one; it is not part of the
+/// first line).
+std::string_view WithoutByteOrderMark(std::string_view text);
+
 }  // namespace ferro

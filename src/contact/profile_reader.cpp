@@ -8,9 +8,10 @@
 #include <map>
 #include <sstream>
 #include <string>
-#include <string_view>
 
 #include <fmt/format.h>
+
+#include "common/text.h"
 
 namespace ferro::contact {
 namespace {
@@ -211,10 +212,7 @@ std::string ToString(ProfileFormat format) {
 
 std::optional<ProfilePoints> ParseProfileText(const std::string& file_text, const std::string& file,
                                               const ProfileReadOptions& options, Diagnostics* diagnostics) {
-  // A UTF-8 byte-order mark (spreadsheets write one) is not part of the first line, as in every
-  // CSV reader of io/csv_table.h.
-  constexpr std::string_view kBom = "\xEF\xBB\xBF";
-  const std::string text = file_text.compare(0, kBom.size(), kBom) == 0 ? file_text.substr(kBom.size()) : file_text;
+  const std::string text(WithoutByteOrderMark(file_text));
   ProfilePoints p;
   p.kind = options.kind;
   p.source = file;

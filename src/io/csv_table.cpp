@@ -8,6 +8,7 @@
 
 #include <fmt/format.h>
 
+#include "common/text.h"
 #include "io/yaml_util.h"
 
 namespace ferro::io {
@@ -73,8 +74,7 @@ bool ParseCsvTable(std::string_view text, const std::string& file,
                                      kMaxCsvErrorsPerFile));
     }
   };
-  /* A UTF-8 byte-order mark is not part of the first cell. */
-  if (text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);
+  text = WithoutByteOrderMark(text);
 
   bool have_header = false;
   int line_number = 0;
