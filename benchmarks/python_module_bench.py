@@ -9,8 +9,13 @@ Usage (from the repository, after scripts/setup.sh or a build):
    of the call: reading the model, the run, reading summary.json; the interpreter start and the
    import of ferro are not counted), median of --repeats each, alternating.
 2. Study speed-up: 8 rigid-track runs at 8 speeds, one after the other with ferro.run in this
-   process, and as a study on a LocalCluster of 2 single-threaded worker processes (cluster
-   start-up timed separately; the study's own time includes its table and record files).
+   process, and as `run_study(..., workers=2)` as a user calls it: on the default LocalCluster
+   (one worker of 2 threads in this process), timed whole (the cluster's start and close, the
+   runs, their record files and the table), then the same on a LocalCluster of 2 single-threaded
+   worker processes (`processes=True`). The tables of the two must hold the same numbers. The
+   modules a study imports (distributed, pandas, tables: once per Python process, like the
+   import of ferro) are imported before the timing; their import time, measured in a fresh
+   interpreter, is printed beside it.
 """
 
 import argparse
@@ -19,6 +24,7 @@ import resource
 import shutil
 import statistics
 import subprocess
+import sys
 import tempfile
 import time
 
@@ -61,24 +67,33 @@ def overhead(executable, duration, repeats, scratch):
     return cli, py, cli_cpu, py_cpu
 
 
+def import_seconds():
+    """Wall time to import what a study needs on top of ferro, in a fresh interpreter."""
+    code = "import time; t = time.perf_counter(); import distributed, pandas, tables; print(time.perf_counter() - t)"
+    runs = [float(subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout)
+            for _ in range(3)]
+    return statistics.median(runs)
+
+
 def speedup(duration, scratch):
-    from distributed import Client, LocalCluster
+    import distributed  # noqa: F401 - imported before the timing, see import_seconds
+    import pandas  # noqa: F401
+    import tables  # noqa: F401
     speeds = [60, 80, 100, 120, 140, 160, 180, 200]
     sets = {"run.duration": duration, "run.skip_time": 0.1}
     sequential = timed(lambda: [ferro.run(RUN, out=os.path.join(scratch, f"seq{v}"),
                                           overrides={**sets, "run.speed_kmh": v}, track="rigid") for v in speeds])
     load = os.getloadavg()[0]
     s = study.make_study(RUN, {"run.speed_kmh": {"values": speeds}}, overrides=sets, track="rigid")
-    t0 = time.perf_counter()
-    cluster = LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=":0")
-    client = Client(cluster)
-    startup = time.perf_counter() - t0
-    try:
-        parallel = timed(lambda: study.run_study(s, os.path.join(scratch, "study"), client=client, progress=False))
-    finally:
-        client.close()
-        cluster.close()
-    return sequential, parallel, startup, (load + os.getloadavg()[0]) / 2
+    tables = {}
+    threads = timed(lambda: tables.update(
+        threads=study.run_study(s, os.path.join(scratch, "threads"), workers=2, progress=False)))
+    processes = timed(lambda: tables.update(
+        processes=study.run_study(s, os.path.join(scratch, "processes"), workers=2, progress=False, processes=True)))
+    clock = ("run_id", "status", "error", "wall_seconds", "real_time_factor")
+    outputs = [c for c in tables["threads"].columns if c not in clock]
+    same = tables["threads"][outputs].equals(tables["processes"][outputs])
+    return sequential, threads, processes, same, (load + os.getloadavg()[0]) / 2
 
 
 def main():
@@ -99,13 +114,17 @@ def main():
               f"wall: {', '.join(f'{t:.3f}' for t in py)}")
         print(f"  Python over CLI       {100 * (med(py) - med(cli)) / med(cli):+7.2f} % wall  "
               f"{100 * (med(py_cpu) - med(cli_cpu)) / med(cli_cpu):+7.2f} % CPU")
-        sequential, parallel, startup, load = speedup(args.duration, scratch)
+        sequential, threads, processes, same, load = speedup(args.duration, scratch)
         print(f"study: 8 rigid runs of {args.duration} s (load average meanwhile about {load:.1f} on "
-              f"{os.cpu_count()} cores)")
-        print(f"  one after the other   {sequential:7.2f} s")
-        print(f"  2-worker LocalCluster {parallel:7.2f} s (+ {startup:.2f} s cluster start-up)")
-        print(f"  speed-up              {sequential / parallel:7.2f} x   ({sequential / (parallel + startup):.2f} x "
-              f"with the start-up)")
+              f"{os.cpu_count()} cores); each study timed whole, its LocalCluster's start and close included")
+        print(f"  one after the other                 {sequential:7.2f} s")
+        print(f"  run_study, 2 worker threads         {threads:7.2f} s   speed-up {sequential / threads:5.2f} x")
+        print(f"  run_study, 2 worker processes       {processes:7.2f} s   speed-up {sequential / processes:5.2f} x")
+        print(f"  the two tables hold the same numbers: {same}")
+        imports = import_seconds()
+        print(f"  imports of distributed, pandas, tables (once per process, not in the above): {imports:.2f} s; "
+              f"counted, the speed-ups are {sequential / (threads + imports):.2f} x and "
+              f"{sequential / (processes + imports):.2f} x")
     finally:
         shutil.rmtree(scratch, ignore_errors=True)
 

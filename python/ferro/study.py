@@ -29,10 +29,12 @@ drawn up front in a fixed order so that a restarted study draws the same values.
 Results in the output folder: runs/<id>/ (each run's folder, with the CLI's files and
 record.json), results.csv and results.h5 (PyTables, key "runs"): one row per run with run_id,
 status (ok, failed), error, wall_seconds, the inputs and the summary values. A restarted study
-skips the runs whose record.json says ok. A run that raises, or whose worker dies, is recorded
-as failed with its inputs and the error; the others go on.
+skips the runs whose record.json says ok. A run that raises, or whose worker process dies, is
+recorded as failed with its inputs and the error; the others go on. The local cluster runs in
+threads of this process by default (the runs release the GIL), in worker processes with
+``processes=True``.
 
-Command line: ``ferro study STUDY --out DIR [--scheduler ADDRESS] [--workers N]`` (or
+Command line: ``ferro study STUDY --out DIR [--scheduler ADDRESS] [--workers N] [--processes]`` (or
 ``/usr/bin/python3 -m ferro.study``).
 """
 
@@ -328,17 +330,24 @@ class _ProgressBar:
         self.stream.flush()
 
 
-def _client(scheduler, workers):
-    """A dask client: of the scheduler at `scheduler`, else of a LocalCluster of `workers`
-    single-threaded worker processes on this machine (returned too, to be closed)."""
+def _client(scheduler, workers, processes=False):
+    """A dask client: of the scheduler at `scheduler`, else of a LocalCluster on this machine
+    (returned too, to be closed). The LocalCluster is one worker of `workers` threads in this
+    process by default: a run releases the GIL, so the threads run in parallel and the cluster
+    starts in about 0.2 s instead of about 1 s for worker processes. With `processes`, it is
+    `workers` single-threaded worker processes instead: a run that crashes its process then
+    takes only its worker down, not the study."""
     import dask
     from distributed import Client, LocalCluster
     if scheduler:
         return Client(scheduler), None
+    n = workers or os.cpu_count() or 1
+    if not processes:
+        cluster = LocalCluster(n_workers=1, threads_per_worker=n, processes=False, dashboard_address=":0")
+        return Client(cluster), cluster
     # A worker that dies is replaced by its nanny and its run retried once more, then reported.
     dask.config.set({"distributed.scheduler.allowed-failures": 1})
-    cluster = LocalCluster(n_workers=workers or os.cpu_count() or 1, threads_per_worker=1, processes=True,
-                           dashboard_address=":0")
+    cluster = LocalCluster(n_workers=n, threads_per_worker=1, processes=True, dashboard_address=":0")
     return Client(cluster), cluster
 
 
@@ -369,14 +378,17 @@ def _write_table(frame, out_dir):
     h5.to_hdf(os.path.join(out_dir, "results.h5"), key="runs", mode="w", format="table")
 
 
-def run_study(study, out_dir, scheduler=None, workers=None, progress=True, client=None):
+def run_study(study, out_dir, scheduler=None, workers=None, progress=True, client=None, processes=False):
     """Runs a study on dask.distributed and writes its table.
 
     Args:
         study: a Study, or the path of a study file.
         out_dir: the output folder (created); runs/<id>/ per run, results.csv, results.h5.
         scheduler: the address of a running dask scheduler ("tcp://host:8786"); None: a
-            LocalCluster on this machine with `workers` worker processes (default: the cores).
+            LocalCluster on this machine that runs `workers` runs at a time (default: the cores).
+        processes: the LocalCluster's workers are processes (a run that crashes its process
+            is reported and the study goes on) instead of threads of this process (faster to
+            start; a crash ends the study, and a restart skips the runs done).
         client: an existing distributed.Client to use instead.
         progress: draw the progress bar on stderr.
 
@@ -402,7 +414,7 @@ def run_study(study, out_dir, scheduler=None, workers=None, progress=True, clien
             todo.append((run_id, inputs, run_dir, key))
     bar = _ProgressBar(len(study.runs), len(records), progress)
     if todo:
-        own_client, own_cluster = (None, None) if client is not None else _client(scheduler, workers)
+        own_client, own_cluster = (None, None) if client is not None else _client(scheduler, workers, processes)
         client = client or own_client
         try:
             futures = {}
@@ -438,7 +450,7 @@ def run_study(study, out_dir, scheduler=None, workers=None, progress=True, clien
 
 
 def main(argv=None):
-    """`ferro study STUDY --out DIR [--scheduler ADDRESS] [--workers N]`; exit code 0 when every run
+    """`ferro study STUDY --out DIR [--scheduler ADDRESS] [--workers N] [--processes]`; exit code 0 when every run
     is ok, 1 when some failed, 2 for invalid input."""
     parser = argparse.ArgumentParser(
         prog="ferro study",
@@ -450,11 +462,15 @@ def main(argv=None):
     parser.add_argument("--out", required=True, metavar="DIR", help="output directory (created if missing)")
     parser.add_argument("--scheduler", metavar="ADDRESS", help="address of a running dask scheduler, e.g. "
                         "tcp://10.0.0.5:8786 (default: a LocalCluster on this machine)")
-    parser.add_argument("--workers", type=int, metavar="N", help="LocalCluster worker processes (default: the cores)")
+    parser.add_argument("--workers", type=int, metavar="N", help="runs at a time on the LocalCluster (default: the cores)")
+    parser.add_argument("--processes", action="store_true",
+                        help="LocalCluster of worker processes (a run that crashes its process is reported and the "
+                             "study goes on) instead of worker threads in this process (the default: faster to start)")
     parser.add_argument("--no-progress", action="store_true", help="do not draw the progress bar")
     args = parser.parse_args(argv)
     try:
-        frame = run_study(args.study, args.out, args.scheduler, args.workers, not args.no_progress)
+        frame = run_study(args.study, args.out, args.scheduler, args.workers, not args.no_progress,
+                          processes=args.processes)
     except ModelError as e:
         sys.stderr.write(f"{e}\n")
         return 2

@@ -67,6 +67,28 @@ def test_small_study_on_two_workers(run_file, client, tmp_path):
             == frame["max_Y_over_Q"]).all()
 
 
+def test_default_local_cluster_runs_threads_that_give_the_numbers_of_worker_processes(run_file, client, tmp_path):
+    # The default LocalCluster: one worker of two threads in this process (the runs release the GIL).
+    own_client, cluster = fs._client(None, 2)
+    try:
+        workers = own_client.scheduler_info()["workers"]
+        assert [w["nthreads"] for w in workers.values()] == [2]
+        assert set(own_client.run(os.getpid).values()) == {os.getpid()}
+    finally:
+        own_client.close()
+        cluster.close()
+    # Two runs at a time in one process give exactly the numbers of separate worker processes.
+    s = _study(run_file, [80, 110, 140, 170], name="threads")
+    threaded = fs.run_study(s, str(tmp_path / "threads"), workers=2, progress=False)
+    isolated = fs.run_study(s, str(tmp_path / "processes"), client=client, progress=False)
+    assert list(threaded.status) == ["ok"] * 4, threaded.error.tolist()
+    # All but the wall-clock ones (wall_seconds, real_time_factor).
+    outputs = [c for c in isolated.columns
+               if c not in ("run_id", "status", "error", "wall_seconds", "real_time_factor")]
+    assert len(outputs) > 5
+    pd.testing.assert_frame_equal(threaded[outputs], isolated[outputs])
+
+
 def test_stability_diagram_study_records_both_critical_speeds(run_file, client, tmp_path):
     # The linear and nonlinear critical speeds of each grid point (here two rail inclinations),
     # as the stability diagram of that point gives them.

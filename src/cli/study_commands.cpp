@@ -50,8 +50,8 @@ void AddStudyCommands(CLI::App& app, std::vector<Command>* commands) {
       "Run a study: many runs of a base model (run file, track model, ...) with values varied over lists, grids or\n"
       "random draws, on dask.distributed (a LocalCluster here, or --scheduler ADDRESS). Writes DIR/results.csv and\n"
       "DIR/results.h5 (every run's inputs and summary values) and DIR/runs/<id>/; a restart skips the runs already\n"
-      "done. Usage: ferro study STUDY --out DIR [--scheduler ADDRESS] [--workers N]; `ferro study --help` for the\n"
-      "options (docs/python.md, the study file format).");
+      "done. Usage: ferro study STUDY --out DIR [--scheduler ADDRESS] [--workers N] [--processes];\n"
+      "`ferro study --help` for the options (docs/python.md, the study file format).");
   // Every argument, --help included, goes to the Python program.
   study->set_help_flag();
   study->allow_extras();
