@@ -165,6 +165,23 @@ void PrintSummary(const std::string& label, const std::string& summary_json) {
                              "all checks: {}\n",
                              y_q, 1e-3 * sum_y, 1e-3 * sum_y_limit, en["all_pass"] == true ? "pass" : "FAIL");
   }
+  if (j.contains("curving") && j["curving"]["evaluated"] == true) {
+    // The leading wheelset's quasi-static curving and the worst wheel's (summary.json curving).
+    const nlohmann::json& c = j["curving"];
+    const auto& lead = c["wheelsets"].begin().value();
+    double y_max = 0.0, flange = 0.0;
+    for (const auto& [name, w] : c["wheels"].items()) {
+      y_max = std::max(y_max, std::abs(Num(w, "Y_qst_N")));
+      flange = std::max(flange, Num(w, "flange_contact_share"));
+    }
+    const nlohmann::json& b = c["balance"];
+    std::cout << fmt::format("  curving on R = {:.0f} m ({:.1f} m of arc): leading wheelset y {:.2f} mm, angle of attack "
+                             "{:.2f} mrad; max |Y_qst| {:.2f} kN; flange contact {:.0f} % of the time; ΣY {:.2f} kN "
+                             "(balance {:.2f} kN)\n",
+                             Num(c, "radius_m"), Num(c["section"], "length_m"), 1e3 * Num(lead, "lateral_shift_m"),
+                             1e3 * Num(lead, "angle_of_attack_rad"), 1e-3 * y_max, 100.0 * flange,
+                             1e-3 * Num(b, "sum_Y_qst_N"), 1e-3 * Num(b, "expected_sum_Y_N"));
+  }
   if (j.contains("en12299") && j["en12299"].contains("points")) {
     const nlohmann::json& ride = j["en12299"];
     std::cout << fmt::format("  EN 12299: max N_MV {:.3f} at the floor {}{}\n", Num(ride, "max_n_mv"),

@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <numbers>
 
 #include <fmt/format.h>
 
@@ -30,6 +31,9 @@ void Grow(RunHistory* h, Eigen::Index rows) {
   h->q_n.conservativeResize(rows, Eigen::NoChange);
   h->floor_m_s2.conservativeResize(rows, Eigen::NoChange);
   h->bogie_m_s2.conservativeResize(rows, Eigen::NoChange);
+  h->lateral_m.conservativeResize(rows, Eigen::NoChange);
+  h->yaw_rad.conservativeResize(rows, Eigen::NoChange);
+  h->contact_angle_rad.conservativeResize(rows, Eigen::NoChange);
 }
 
 /* |curvature| of the track centreline at s, 1/m, from the heading of T over ±h. */
@@ -79,6 +83,9 @@ void RunHistory::Reserve(Eigen::Index capacity, int num_wheelsets, int num_bogie
   q_n.resize(capacity, 2 * num_wheelsets);
   floor_m_s2.resize(capacity, carbody ? 3 * kFloorPoints : 0);
   bogie_m_s2.resize(capacity, 2 * num_bogies);
+  lateral_m.resize(capacity, num_wheelsets);
+  yaw_rad.resize(capacity, num_wheelsets);
+  contact_angle_rad.resize(capacity, 2 * num_wheelsets);
 }
 
 RunHistoryRecorder::RunHistoryRecorder(const CoupledModel& model, const RunParameters& parameters) : model_(model) {
@@ -103,6 +110,9 @@ void RunHistoryRecorder::SaveState(const std::string& prefix, StateArchive* a) c
   a->PutMatrixRows(prefix + "q_n", h.q_n, h.size);
   a->PutMatrixRows(prefix + "floor_m_s2", h.floor_m_s2, h.size);
   a->PutMatrixRows(prefix + "bogie_m_s2", h.bogie_m_s2, h.size);
+  a->PutMatrixRows(prefix + "lateral_m", h.lateral_m, h.size);
+  a->PutMatrixRows(prefix + "yaw_rad", h.yaw_rad, h.size);
+  a->PutMatrixRows(prefix + "contact_angle_rad", h.contact_angle_rad, h.size);
 }
 
 void RunHistoryRecorder::RestoreState(const std::string& prefix, const StateArchive& a) {
@@ -118,6 +128,18 @@ void RunHistoryRecorder::RestoreState(const std::string& prefix, const StateArch
     const Eigen::Index rows = a.GetMatrixRows(prefix + key, m);
     FERRO_THROW_UNLESS(rows == size, fmt::format("checkpoint: the run history's '{}' has {} rows, expected {}", key, rows, size));
   }
+  // The curving histories; a checkpoint written before they were recorded has none: zeros, and
+  // the curving table then starts where the resumed run does.
+  const std::array<std::pair<const char*, MatX*>, 3> curving = {
+      {{"lateral_m", &h.lateral_m}, {"yaw_rad", &h.yaw_rad}, {"contact_angle_rad", &h.contact_angle_rad}}};
+  for (const auto& [key, m] : curving) {
+    if (!a.Has(prefix + key)) {
+      m->topRows(size).setConstant(std::numeric_limits<double>::quiet_NaN());
+      continue;
+    }
+    const Eigen::Index rows = a.GetMatrixRows(prefix + key, m);
+    FERRO_THROW_UNLESS(rows == size, fmt::format("checkpoint: the run history's '{}' has {} rows, expected {}", key, rows, size));
+  }
   h.size = size;
 }
 
@@ -128,11 +150,15 @@ bool RunHistoryRecorder::OnFrame(const RunFrame& f) {
   h.t_s[row] = f.t;
   const int nw = f.num_wheelsets;
   for (int k = 0; k < nw && k < h.s_m.cols(); ++k) {
-    h.s_m(row, k) = (*f.wheelsets)[static_cast<size_t>(k)].s;
+    const WheelsetOutput& ws = (*f.wheelsets)[static_cast<size_t>(k)];
+    h.s_m(row, k) = ws.s;
+    h.lateral_m(row, k) = ws.y;
+    h.yaw_rad(row, k) = ws.yaw;
     for (int side = 0; side < 2; ++side) {
       const WheelOutput& w = (*f.wheels)[static_cast<size_t>(2 * k + side)];
       h.y_n(row, 2 * k + side) = w.Y;
       h.q_n(row, 2 * k + side) = w.Q;
+      h.contact_angle_rad(row, 2 * k + side) = w.n_contacts > 0 ? w.contact_angle : 0.0;
     }
   }
   const bool kinematics = f.vehicle != nullptr && f.vehicle->workspace != nullptr;
@@ -179,16 +205,127 @@ RunAssessmentInput MakeRunAssessmentInput(const CoupledModel& model, const RunPa
     s_max = std::max(s_max, s0 + parameters.speed * parameters.duration);
   }
   double kappa = 0.0;
+  constexpr double kStepM = 1.0;
   if (model.reference && s_max > s_min) {
     const TrackReference& ref = *model.reference;
-    constexpr double kStepM = 1.0;
     for (double s = std::max(s_min, ref.s_begin() + kStepM); s <= std::min(s_max, ref.s_end() - kStepM); s += kStepM)
       kappa = std::max(kappa, AbsCurvature(ref, s, 0.5 * kStepM));
   }
   // Below 1e-6 1/m (R > 1000 km) the heading difference is rounding: straight track.
   in.min_curve_radius_m = kappa > 1e-6 ? 1.0 / kappa : std::numeric_limits<double>::infinity();
+  for (const auto& body : model.vehicle.bodies) in.vehicle_mass_kg += body.mass;
+  if (kappa > 1e-6) {
+    // The arc: the metres around the sharpest point of all the run travels (from t = 0) where |κ|
+    // stays within 0.5 % of it (a clothoid's metres next to the arc differ by more).
+    const TrackReference& ref = *model.reference;
+    double s_lo = 1e300, s_hi = -1e300;
+    for (int b : model.wheelsets) {
+      const double s0 = model.run.start_s + multibody::Position(model.vehicle_initial.q, multibody::BodyIndex(b)).x();
+      s_lo = std::min(s_lo, s0);
+      s_hi = std::max(s_hi, s0 + parameters.speed * parameters.duration);
+    }
+    s_lo = std::max(s_lo, ref.s_begin() + kStepM);
+    s_hi = std::min(s_hi, ref.s_end() - kStepM);
+    double s_peak = s_lo, k_peak = 0.0;
+    for (double s = s_lo; s <= s_hi; s += kStepM) {
+      const double k = AbsCurvature(ref, s, 0.5 * kStepM);
+      if (k > k_peak) k_peak = k, s_peak = s;
+    }
+    const auto on_arc = [&](double s) { return AbsCurvature(ref, s, 0.5 * kStepM) >= 0.995 * k_peak; };
+    // The arc's ends, beyond the stretch travelled if it goes on.
+    double a = s_peak, b = s_peak;
+    while (a - kStepM >= ref.s_begin() + kStepM && on_arc(a - kStepM)) a -= kStepM;
+    while (b + kStepM <= ref.s_end() - kStepM && on_arc(b + kStepM)) b += kStepM;
+    const double s_mid = 0.5 * (a + b);
+    const Eigen::Isometry3d X_WT = ref.FrameAt(s_mid);
+    const Mat3& R_WT = X_WT.linear();
+    const Vec3 dt_ds = (ref.FrameAt(s_mid + 0.5 * kStepM).linear().col(0) -
+                        ref.FrameAt(s_mid - 0.5 * kStepM).linear().col(0)) / kStepM;
+    in.has_arc = true;
+    in.arc_s_begin_m = a;
+    in.arc_s_end_m = b;
+    in.arc_radius_m = 1.0 / k_peak;
+    in.arc_cant_angle_rad = std::asin(std::clamp(R_WT.col(1).z(), -1.0, 1.0));
+    in.arc_curvature_T = R_WT.transpose() * dt_ds;
+    in.arc_gravity_T = R_WT.transpose() * model.vehicle.gravity_W;
+  }
   return in;
 }
+
+namespace {
+
+/* The curving table of the run's constant-radius part (the file comment of run_assessment.h). */
+CurvingAssessment AssessCurving(const RunHistory& h, const RunAssessmentInput& in, Eigen::Index first,
+                                const RunAssessmentOptions& o) {
+  namespace a = assessment;
+  constexpr double kFlangeContactAngle = std::numbers::pi / 4.0;  // 45°
+  CurvingAssessment c;
+  if (!in.has_arc) {
+    c.note = "straight track: no curve to assess";
+    return c;
+  }
+  c.radius_m = in.arc_radius_m;
+  c.cant_angle_rad = in.arc_cant_angle_rad;
+  c.arc_s_begin_m = in.arc_s_begin_m;
+  c.arc_s_end_m = in.arc_s_end_m;
+  const Eigen::Index n_axles = h.s_m.cols(), n_wheels = h.y_n.cols();
+  // The frames after skip_time with every wheelset on the arc: one run of frames (the vehicle
+  // enters and leaves the arc once).
+  Eigen::Index lo = -1, hi = -1;
+  for (Eigen::Index row = first; row < h.size; ++row) {
+    bool on = std::isfinite(h.lateral_m(row, 0));
+    for (Eigen::Index k = 0; k < n_axles && on; ++k)
+      on = h.s_m(row, k) >= in.arc_s_begin_m && h.s_m(row, k) <= in.arc_s_end_m;
+    if (on) {
+      if (lo < 0) lo = row;
+      hi = row;
+    } else if (lo >= 0) {
+      break;
+    }
+  }
+  const double length = lo >= 0 && hi > lo ? h.s_m(hi, 0) - h.s_m(lo, 0) : 0.0;
+  if (length < o.en14363.sliding.window_m) {
+    c.note = fmt::format("the vehicle is on the arc (s {:.0f}–{:.0f} m, R = {:.0f} m) for {:.1f} m after skip_time; "
+                         "the curving table needs {} m (a longer run, or a start nearer the arc)",
+                         in.arc_s_begin_m, in.arc_s_end_m, in.arc_radius_m, length, o.en14363.sliding.window_m);
+    return c;
+  }
+  c.evaluated = true;
+  c.t_start_s = h.t_s[lo];
+  c.t_end_s = h.t_s[hi];
+  c.length_m = length;
+  c.speed_m_s = length / (c.t_end_s - c.t_start_s);
+  const Eigen::Index n = hi - lo + 1;
+  const double fs = in.sampling_rate_hz;
+  const auto median = [](const VecX& x) { return a::CalcSectionStatistics(x).median; };
+  // The 20 Hz filter runs over the whole section from skip_time (its start-up transient stays
+  // outside the arc), then the arc's frames are taken.
+  const auto filtered_on_arc = [&](const VecX& x) {
+    const VecX f = a::LowPassForce(fs, x.segment(first, h.size - first), o.en14363);
+    return VecX(f.segment(lo - first, n));
+  };
+  for (Eigen::Index k = 0; k < n_axles; ++k) {
+    c.lateral_m.push_back(median(h.lateral_m.col(k).segment(lo, n)));
+    c.yaw_rad.push_back(median(h.yaw_rad.col(k).segment(lo, n)));
+    c.sum_y_qst_n.push_back(median(filtered_on_arc(h.y_n.col(2 * k) + h.y_n.col(2 * k + 1))));
+  }
+  for (Eigen::Index w = 0; w < n_wheels; ++w) {
+    c.y_qst_n.push_back(median(filtered_on_arc(h.y_n.col(w))));
+    c.q_qst_n.push_back(median(filtered_on_arc(h.q_n.col(w))));
+    const VecX angle = h.contact_angle_rad.col(w).segment(lo, n);
+    c.contact_angle_rad.push_back(median(angle));
+    c.flange_share.push_back(static_cast<double>((angle.array() >= kFlangeContactAngle).count()) /
+                             static_cast<double>(n));
+    c.sum_y_n += c.y_qst_n.back();
+    c.sum_q_n += c.q_qst_n.back();
+  }
+  const Vec3 F_T = in.vehicle_mass_kg * (c.speed_m_s * c.speed_m_s * in.arc_curvature_T - in.arc_gravity_T);
+  c.balance_sum_y_n = -F_T.y();
+  c.balance_sum_q_n = F_T.z();
+  return c;
+}
+
+}  // namespace
 
 RunAssessment AssessRun(const RunHistory& h, const RunAssessmentInput& in, const RunAssessmentOptions& o) {
   namespace a = assessment;
@@ -307,6 +444,7 @@ RunAssessment AssessRun(const RunHistory& h, const RunAssessmentInput& in, const
                                     r.comfort_duration_s, fs, o.comfort.block_s, a::kMinComfortSamplingRateHz));
     }
   }
+  r.curving = AssessCurving(h, in, first, o);
   return r;
 }
 

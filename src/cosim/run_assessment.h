@@ -16,7 +16,9 @@
 ///   </pre>
 ///   (a_z at rest is +9.81 m/s²; the weightings and band-passes remove the constant);
 /// - per bogie frame G (vehicle.bogie_frames) the specific force at its origin in G, lateral and
-///   vertical, m/s².
+///   vertical, m/s²;
+/// - per wheelset its lateral shift y and yaw angle in T (the angle of attack), and per wheel the
+///   contact angle of its largest contact (the curving table).
 ///
 /// The assessment is of the section after run.skip_time (the transient of the release left out):
 /// - EN 14363 per wheel (Y/Q)_2m, Y_qst, Q_qst, Q_max (P99.85), ΔQ/Q of the 20 Hz low-passed Q;
@@ -26,6 +28,16 @@
 ///   than 5 min gives a partial-period N_MV, flagged (RideComfortResult::partial).
 /// The sliding means run over s_k(t) = s_k(0) + V t, so that every wheel's windows sit at the
 /// same distances travelled.
+///
+/// Curving (docs/assessment.md §8): on a curve, the quasi-static values of its constant part —
+/// the frames after skip_time in which every wheelset is on the arc of the sharpest curve
+/// travelled (|κ| within 0.5 % of its largest value) — are the medians (P50) there of: each
+/// wheelset's lateral shift and angle of attack, each wheel's 20 Hz Y and Q and contact angle,
+/// and each axle's 20 Hz ΣY; with the share of frames in which a wheel's contact angle is at or
+/// above 45° (flange contact). Beside them the force balance of steady curving: the rails carry
+/// the vehicle's weight and centrifugal force, F = M (V² κ − g) on the vehicle (κ the curvature
+/// vector of the centreline, V the speed on the arc from the wheelsets' s), so that the wheels'
+/// ΣY = −F·n_T and ΣQ = F·b_T in T at the arc's middle.
 
 #include <array>
 #include <string>
@@ -61,6 +73,9 @@ struct RunHistory {
   MatX q_n;               ///< (capacity x n_wheels) Q per wheel, N.
   MatX floor_m_s2;        ///< (capacity x 3 kFloorPoints) specific force at point i, axis j (x, y, z): column 3i + j, in V.
   MatX bogie_m_s2;        ///< (capacity x 2 n_bogies) lateral (2b) and vertical (2b + 1) specific force of bogie frame b, in G.
+  MatX lateral_m;         ///< (capacity x n_wheelsets) lateral shift y of each wheelset in T, m.
+  MatX yaw_rad;           ///< (capacity x n_wheelsets) yaw of each wheelset in T (angle of attack), rad.
+  MatX contact_angle_rad; ///< (capacity x n_wheels) contact angle of each wheel's largest contact, rad.
   bool has_carbody{false};
 
   /// Allocates `capacity` rows for n_wheelsets, n_bogies (and the floor points if has_carbody).
@@ -96,6 +111,14 @@ struct RunAssessmentInput {
   std::vector<double> static_wheel_loads{};///< (n_wheels) Q0, N.
   std::vector<double> bogie_masses{};      ///< (n_bogies) kg (reported).
   double min_curve_radius_m{0.0};          ///< smallest |R| under the vehicle in the section, m (+∞ straight).
+  /// The constant part of the sharpest curve travelled (has_arc false on straight track).
+  bool has_arc{false};
+  double arc_s_begin_m{0.0}, arc_s_end_m{0.0};  ///< its extent along the centreline, m.
+  double arc_radius_m{0.0};                     ///< 1/|κ| there, m.
+  double arc_cant_angle_rad{0.0};               ///< roll of T about its x axis there, rad (+ left rail up).
+  Vec3 arc_curvature_T{Vec3::Zero()};           ///< κ = dt/ds in T at the arc's middle, 1/m.
+  Vec3 arc_gravity_T{Vec3::Zero()};             ///< gravity in T there, m/s².
+  double vehicle_mass_kg{0.0};                  ///< M, the sum of the vehicle's bodies' masses.
 };
 
 /// Options: the standards' defaults.
@@ -113,6 +136,26 @@ struct WheelRunAssessment {
   assessment::WheelForceLimits limits{};
   double max_unloading{0.0};   ///< −P0.15 of (Q_f − Q0)/Q0 (Q_f the 20 Hz low-passed Q).
   bool q_max_pass{true}, y_qst_pass{true}, q_qst_pass{true}, unloading_pass{true};
+};
+
+/// Quasi-static curving on the constant part of the curve (see the file comment). Medians over
+/// the part; `evaluated` false (and `note` why) on straight track or when the part is shorter
+/// than 2 m of travel.
+struct CurvingAssessment {
+  bool evaluated{false};
+  std::string note{};
+  double radius_m{0.0}, cant_angle_rad{0.0};
+  double arc_s_begin_m{0.0}, arc_s_end_m{0.0};  ///< the arc along the centreline, m
+  double t_start_s{0.0}, t_end_s{0.0};          ///< the frames with every wheelset on it, s
+  double length_m{0.0};                         ///< travelled in them, m
+  double speed_m_s{0.0};                        ///< V on the arc (wheelset 0's Δs/Δt), m/s
+  std::vector<double> lateral_m{}, yaw_rad{};   ///< (n_wheelsets) P50 of y and of the yaw
+  std::vector<double> y_qst_n{}, q_qst_n{};     ///< (n_wheels) P50 of the 20 Hz Y and Q
+  std::vector<double> contact_angle_rad{};      ///< (n_wheels) P50 of the largest contact's angle
+  std::vector<double> flange_share{};           ///< (n_wheels) share of frames with that angle ≥ 45°
+  std::vector<double> sum_y_qst_n{};            ///< (n_wheelsets) P50 of the 20 Hz ΣY per axle
+  double sum_y_n{0.0}, sum_q_n{0.0};            ///< Σ over the wheels of their Y_qst, Q_qst
+  double balance_sum_y_n{0.0}, balance_sum_q_n{0.0};  ///< the same from M (V² κ − g)
 };
 
 /// The run's assessment. Empty vectors where a part could not be evaluated (`notes` says why).
@@ -137,6 +180,7 @@ struct RunAssessment {
   double comfort_duration_s{0.0};
   bool comfort_short{false};           ///< the section is shorter than the 5 min EN 12299 asks.
   bool all_pass{true};                 ///< every EN 14363 check with a limit passed.
+  CurvingAssessment curving{};
 };
 
 /// Post-processes the histories (docs/assessment.md §7).

@@ -208,7 +208,40 @@ json WriteRunAssessment(const std::string& dir, const AssessmentNames& names, co
   } else {
     ride["note"] = r.notes.empty() ? "no car body: not evaluated" : r.notes.back();
   }
-  return {{"en14363", en}, {"en12299", ride}};
+  // 5. summary.json: curving, the quasi-static values on the constant part of the curve.
+  const cosim::CurvingAssessment& c = r.curving;
+  json curving = {{"evaluated", c.evaluated}, {"note", c.note}};
+  if (c.evaluated) {
+    curving["what"] =
+        "medians (P50) over the frames with every wheelset on the arc, after skip_time: wheelset lateral shift y "
+        "and angle of attack (yaw in T); per wheel the 20 Hz Y and Q (on the rail, T: Y + left, Q + down) and the "
+        "largest contact's angle, with the share of frames at or above 45 deg (flange contact); per axle the 20 Hz "
+        "sum Y; the force balance of steady curving M (V^2 kappa - g) beside the sums (docs/assessment.md section 8)";
+    curving["radius_m"] = c.radius_m;
+    curving["cant_angle_rad"] = c.cant_angle_rad;
+    curving["arc_s_m"] = {c.arc_s_begin_m, c.arc_s_end_m};
+    curving["section"] = {{"t_start_s", c.t_start_s}, {"t_end_s", c.t_end_s}, {"length_m", c.length_m},
+                          {"speed_m_s", c.speed_m_s}};
+    json curving_wheelsets = json::object();
+    for (size_t k = 0; k < c.lateral_m.size(); ++k)
+      curving_wheelsets[names.wheelsets[k]] = {{"lateral_shift_m", c.lateral_m[k]},
+                                       {"angle_of_attack_rad", c.yaw_rad[k]},
+                                       {"sum_Y_qst_N", c.sum_y_qst_n[k]}};
+    curving["wheelsets"] = curving_wheelsets;
+    json curving_wheels = json::object();
+    for (size_t w = 0; w < c.y_qst_n.size(); ++w)
+      curving_wheels[names.wheels[w]] = {{"Y_qst_N", c.y_qst_n[w]},
+                                 {"Q_qst_N", c.q_qst_n[w]},
+                                 {"contact_angle_rad", c.contact_angle_rad[w]},
+                                 {"flange_contact_share", c.flange_share[w]}};
+    curving["wheels"] = curving_wheels;
+    curving["balance"] = {{"sum_Y_qst_N", c.sum_y_n},
+                          {"expected_sum_Y_N", c.balance_sum_y_n},
+                          {"sum_Q_qst_N", c.sum_q_n},
+                          {"expected_sum_Q_N", c.balance_sum_q_n},
+                          {"vehicle_mass_kg", input.vehicle_mass_kg}};
+  }
+  return {{"en14363", en}, {"en12299", ride}, {"curving", curving}};
 }
 
 }  // namespace ferro::io

@@ -161,6 +161,43 @@ std::string En14363Tables(const std::string& track, const json& en, int* failure
   return h;
 }
 
+/* The quasi-static curving table (summary.json curving): per wheelset and per wheel. */
+std::string CurvingTables(const std::string& track, const json& c) {
+  if (!c.is_object()) return "<p>Not in this summary (written by an older ferro).</p>\n";
+  if (!At(c, "evaluated").is_boolean() || !At(c, "evaluated").get<bool>())
+    return "<p>No curving table: " + EscapeHtml(At(c, "note").is_string() ? At(c, "note").get<std::string>() : "") +
+           "</p>\n";
+  const json& section = At(c, "section");
+  const json& b = At(c, "balance");
+  std::string h = fmt::format(
+      "<p>The arc of R = {} m (cant angle {} mrad), s = {} … {} m; every wheelset on it for t = {} … {} s ({} m "
+      "at {} km/h). Medians there.</p>\n",
+      Number(At(c, "radius_m"), 1.0, "{:.0f}"), Number(At(c, "cant_angle_rad"), 1e3, "{:.1f}"),
+      Number(At(c, "arc_s_m")[0], 1.0, "{:.0f}"), Number(At(c, "arc_s_m")[1], 1.0, "{:.0f}"),
+      Number(At(section, "t_start_s"), 1.0, "{:.2f}"), Number(At(section, "t_end_s"), 1.0, "{:.2f}"),
+      Number(At(section, "length_m"), 1.0, "{:.1f}"), Number(At(section, "speed_m_s"), 3.6, "{:.1f}"));
+  h += fmt::format("<table id=\"curving-wheelsets-{}\">\n", track) +
+       Header({"wheelset", "lateral shift y (mm)", "angle of attack (mrad)", "ΣY<sub>qst</sub> (kN)"});
+  for (const auto& [name, w] : At(c, "wheelsets").items())
+    h += "<tr>" + Cell(name) + Cell(Number(At(w, "lateral_shift_m"), 1e3, "{:.2f}")) +
+         Cell(Number(At(w, "angle_of_attack_rad"), 1e3, "{:.2f}")) + Cell(Number(At(w, "sum_Y_qst_N"), 1e-3, "{:.2f}")) +
+         "</tr>\n";
+  h += "</table>\n";
+  h += fmt::format("<table id=\"curving-wheels-{}\">\n", track) +
+       Header({"wheel", "Y<sub>qst</sub> (kN)", "Q<sub>qst</sub> (kN)", "contact angle (°)", "flange contact (% of time)"});
+  for (const auto& [name, w] : At(c, "wheels").items())
+    h += "<tr>" + Cell(name) + Cell(Number(At(w, "Y_qst_N"), 1e-3, "{:.2f}")) + Cell(Number(At(w, "Q_qst_N"), 1e-3, "{:.2f}")) +
+         Cell(Number(At(w, "contact_angle_rad"), 180.0 / 3.14159265358979323846, "{:.1f}")) +
+         Cell(Number(At(w, "flange_contact_share"), 100.0, "{:.0f}")) + "</tr>\n";
+  h += "</table>\n";
+  h += fmt::format("<p>Force balance of steady curving, M (V² κ − g) with M = {} kg: ΣY {} kN (balance {} kN), ΣQ {} kN "
+                   "(balance {} kN).</p>\n",
+                   Number(At(b, "vehicle_mass_kg"), 1.0, "{:.0f}"), Number(At(b, "sum_Y_qst_N"), 1e-3, "{:.2f}"),
+                   Number(At(b, "expected_sum_Y_N"), 1e-3, "{:.2f}"), Number(At(b, "sum_Q_qst_N"), 1e-3, "{:.1f}"),
+                   Number(At(b, "expected_sum_Q_N"), 1e-3, "{:.1f}"));
+  return h;
+}
+
 std::string En12299Table(const std::string& track, const json& ride) {
   std::string h;
   if (!At(ride, "points").is_object()) {
@@ -268,6 +305,7 @@ RunReportInfo WriteRunReport(const std::string& dir) {
     } else {
       body += "<p>Not in this summary (written by an older ferro).</p>\n";
     }
+    body += "<h3>Curving: quasi-static values on the arc</h3>\n" + CurvingTables(track, At(s, "curving"));
     body += "<h3>EN 12299: ride comfort on the floor</h3>\n" + En12299Table(track, At(s, "en12299"));
     if (At(en, "notes").is_array() && !At(en, "notes").empty()) {
       body += "<h3>Notes</h3>\n<ul class=\"notes\">\n";

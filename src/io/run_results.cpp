@@ -419,6 +419,7 @@ std::string RunResultWriter::Finish(const cosim::RunOutcome& outcome) {
       WriteRunAssessment(dir_, assessment_names, history_.history(), history_.floor_points(), input, options, assessment);
   j["en14363"] = sections["en14363"];
   j["en12299"] = sections["en12299"];
+  j["curving"] = sections["curving"];
   const std::string text = j.dump(2);
   std::ofstream(dir_ + "/summary.json") << text << "\n";
   vehicle_writer_->Finish("", "");

@@ -9,16 +9,19 @@
 // geometry and cant, the track frame, placing the car in the clothoid, contact forces and their
 // outputs.
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include <unistd.h>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "../common/run_ferro.h"
 #include "io/csv_table.h"
@@ -127,6 +130,41 @@ TEST(CurvingBalance, RailForcesCarryTheWeightAndTheCentrifugalForceOnTheArc) {
   // the arc is not quite settled); ΣQ within 0.05 %.
   EXPECT_NEAR(sum_y, y_expected, 0.005 * M * a_c);
   EXPECT_NEAR(sum_q, q_expected, 5e-4 * q_expected);
+
+  // The run's own curving table (summary.json curving) against the same balance and the files.
+  const auto summary = nlohmann::json::parse(ReadText(dir / "out" / "rigid" / "summary.json"));
+  const auto& c = summary.at("curving");
+  ASSERT_TRUE(c.at("evaluated").get<bool>()) << c.dump(1);
+  // The arc is found from the track geometry: R and the cant (this left-hand curve's outer
+  // rail is the right one, so the left rail is down: a negative roll of T).
+  EXPECT_NEAR(c.at("radius_m").get<double>(), R, 0.005 * R);
+  EXPECT_NEAR(c.at("cant_angle_rad").get<double>(), -phi, 1e-3 * phi);
+  // Every wheelset is on the arc from t = 1.5 s (the test's own reading of the geometry above).
+  EXPECT_NEAR(c.at("section").at("t_start_s").get<double>(), 1.5, 0.05);
+  EXPECT_NEAR(c.at("section").at("t_end_s").get<double>(), 9.0, 1e-6);
+  EXPECT_NEAR(c.at("section").at("speed_m_s").get<double>(), V_arc, 1e-3 * V_arc);
+  const auto& b = c.at("balance");
+  std::printf("  curving table: ΣY_qst %.3f kN (its balance %.3f kN), ΣQ_qst %.2f kN (its balance %.2f kN)\n",
+              1e-3 * b.at("sum_Y_qst_N").get<double>(), 1e-3 * b.at("expected_sum_Y_N").get<double>(),
+              1e-3 * b.at("sum_Q_qst_N").get<double>(), 1e-3 * b.at("expected_sum_Q_N").get<double>());
+  // Its balance is this test's (the same law, from the curve's vector geometry instead of R and
+  // the cant: 0.1 %, the speed's and the arc's sampling), and its medians of the 20 Hz forces
+  // meet the balance as the means above do (smooth track: median and mean of a steady signal).
+  EXPECT_NEAR(b.at("expected_sum_Y_N").get<double>(), y_expected, 1e-3 * M * a_c);
+  EXPECT_NEAR(b.at("expected_sum_Q_N").get<double>(), q_expected, 1e-4 * q_expected);
+  EXPECT_NEAR(b.at("sum_Y_qst_N").get<double>(), y_expected, 0.005 * M * a_c);
+  EXPECT_NEAR(b.at("sum_Q_qst_N").get<double>(), q_expected, 5e-4 * q_expected);
+  // The leading wheelset is shifted outwards (to the right) and yawed on the arc; each wheelset's
+  // value is the median of its wheelsets.csv column over the section.
+  std::vector<double> lead_y;
+  for (const auto& row : stations.rows)
+    if (row[0] >= c.at("section").at("t_start_s").get<double>() - 1e-9 && row[0] <= 9.0 + 1e-9) lead_y.push_back(row[2]);
+  ASSERT_FALSE(lead_y.empty());
+  std::nth_element(lead_y.begin(), lead_y.begin() + static_cast<long>(lead_y.size() / 2), lead_y.end());
+  const double lead_median = lead_y[lead_y.size() / 2];
+  const auto& lead = c.at("wheelsets").begin().value();
+  EXPECT_NEAR(lead.at("lateral_shift_m").get<double>(), lead_median, 2e-6);  // even count: P50 between two rows
+  EXPECT_LT(lead.at("lateral_shift_m").get<double>(), -1e-3);
   fs::remove_all(dir);
 }
 

@@ -279,5 +279,67 @@ TEST(RunAssessment, RejectsAMismatchedInput) {
   EXPECT_THROW(AssessRun(h, in), Error);
 }
 
+TEST(RunAssessment, CurvingTableIsTakenWhereEveryWheelsetIsOnTheArc) {
+  // Wheelset 0 at s = 100 + 25 t, wheelset 1 2.5 m behind; the arc is s in [150, 300] m: both
+  // wheelsets are on it for t in [2.1, 8.0] s. On the arc wheelset 0 is shifted by −5 mm and
+  // yawed by 3 mrad (0 elsewhere, so a part taken too wide shows in the median), its right
+  // wheel's largest contact is at 1.2 rad in the first 30 % of the part (flange contact) and at
+  // 0.05 rad after; the forces are constants. The balance by hand: M = 1000 kg, κ = 1/500 m
+  // towards +y, g down: F = M (V² κ − g) = (0, 1250, 9810) N on the vehicle, so ΣY = −1250 N and
+  // ΣQ = 9810 N.
+  RunHistory h = MakeHistory(
+      10.0, [](int w, double) { return w % 2 == 0 ? 8e3 : 6e3; }, [](int, double) { return 60e3; }, FloorAtRest);
+  const double t_in = 2.1, t_out = 8.0;
+  for (Eigen::Index k = 0; k < h.size; ++k) {
+    const double t = h.t_s[k];
+    const bool on = t >= t_in - 1e-9 && t <= t_out + 1e-9;
+    for (int a = 0; a < 2; ++a) {
+      h.lateral_m(k, a) = on && a == 0 ? -5e-3 : 0.0;
+      h.yaw_rad(k, a) = on && a == 0 ? 3e-3 : 0.0;
+    }
+    for (int w = 0; w < 4; ++w) h.contact_angle_rad(k, w) = 0.05;
+    if (on && t < t_in + 0.3 * (t_out - t_in)) h.contact_angle_rad(k, 1) = 1.2;
+  }
+  RunAssessmentInput in = Input(60e3);
+  in.has_arc = true;
+  in.arc_s_begin_m = 150.0;
+  in.arc_s_end_m = 300.0;
+  in.arc_radius_m = 500.0;
+  in.arc_curvature_T = Vec3(0.0, 1.0 / 500.0, 0.0);
+  in.arc_gravity_T = Vec3(0.0, 0.0, -kG);
+  in.vehicle_mass_kg = 1000.0;
+  const CurvingAssessment c = AssessRun(h, in).curving;
+  ASSERT_TRUE(c.evaluated) << c.note;
+  EXPECT_NEAR(c.t_start_s, t_in, 1e-9);
+  EXPECT_NEAR(c.t_end_s, t_out, 1e-9);
+  EXPECT_NEAR(c.length_m, kSpeed * (t_out - t_in), 1e-9);
+  EXPECT_NEAR(c.speed_m_s, kSpeed, 1e-9);
+  EXPECT_DOUBLE_EQ(c.lateral_m[0], -5e-3);
+  EXPECT_DOUBLE_EQ(c.yaw_rad[0], 3e-3);
+  EXPECT_DOUBLE_EQ(c.lateral_m[1], 0.0);
+  // 30 % of the part's frames, to one frame (5901 frames).
+  EXPECT_NEAR(c.flange_share[1], 0.3, 1.0 / 5901.0);
+  EXPECT_DOUBLE_EQ(c.flange_share[0], 0.0);
+  EXPECT_DOUBLE_EQ(c.contact_angle_rad[1], 0.05);  // the median: 70 % of the frames at 0.05 rad
+  // Constants through the 20 Hz low-pass: rounding only.
+  for (int w = 0; w < 4; ++w) {
+    EXPECT_NEAR(c.y_qst_n[static_cast<size_t>(w)], w % 2 == 0 ? 8e3 : 6e3, 1e-6);
+    EXPECT_NEAR(c.q_qst_n[static_cast<size_t>(w)], 60e3, 1e-6);
+  }
+  EXPECT_NEAR(c.sum_y_qst_n[0], 14e3, 1e-6);
+  EXPECT_NEAR(c.sum_y_n, 28e3, 1e-5);
+  EXPECT_NEAR(c.balance_sum_y_n, -1250.0, 1e-9);
+  EXPECT_NEAR(c.balance_sum_q_n, 9810.0, 1e-9);
+  // On straight track, and with too little arc after skip_time, there is no table, and the note
+  // says why.
+  in.has_arc = false;
+  EXPECT_FALSE(AssessRun(h, in).curving.evaluated);
+  in.has_arc = true;
+  in.skip_time_s = t_out - 0.05;  // 1.25 m of arc left: less than 2 m
+  const CurvingAssessment short_part = AssessRun(h, in).curving;
+  EXPECT_FALSE(short_part.evaluated);
+  EXPECT_NE(short_part.note.find("needs 2 m"), std::string::npos) << short_part.note;
+}
+
 }  // namespace
 }  // namespace ferro::cosim
