@@ -6,6 +6,7 @@ track). Every run must complete without a derailment and with physically possibl
 
   /usr/bin/python3 scripts/run_scenario_matrix.py [--ferro build/src/cli/ferro] [--out out/scenario-matrix]
       [--subset quick|full|flexible] [--flexible] [--convergence] [--jobs 2]
+      [--vehicles ...] [--tracks ...] [--spectra db_low db_high]
 
 Writes OUT/matrix.csv and OUT/matrix.md (one row per run: inputs, wall time, maxima, checks) and
 each run's folder; exits 1 if a run fails or a result is implausible (wheel load above 4 Q0,
@@ -106,6 +107,19 @@ def run_one(ferro, out, vehicle, track, speed, start, duration, spectrum, flexib
             "limits_pass": s["limits_pass"],
             "Q0_kN": round(q0 / 1e3, 2),
         })
+        c = s.get("curving") or {}
+        if c.get("evaluated"):
+            # The quasi-static curving table of the arc (docs/assessment.md §7.1).
+            lead = next(iter(c["wheelsets"].values()))
+            row.update({
+                "arc_m": round(c["section"]["length_m"], 1),
+                "lead_y_qst_mm": round(1e3 * lead["lateral_shift_m"], 2),
+                "lead_aoa_mrad": round(1e3 * lead["angle_of_attack_rad"], 2),
+                "max_Y_qst_kN": round(max(abs(w["Y_qst_N"]) for w in c["wheels"].values()) / 1e3, 2),
+                "flange_share": round(max(w["flange_contact_share"] for w in c["wheels"].values()), 2),
+                "SumY_qst_kN": round(c["balance"]["sum_Y_qst_N"] / 1e3, 2),
+                "SumY_balance_kN": round(c["balance"]["expected_sum_Y_N"] / 1e3, 2),
+            })
     else:
         row["completed"] = False
     plausible = bool(row.get("completed")) and row.get("max_Q_over_Q0", 99) < 4.0 and row.get("SumY_over_limit", 99) < 3.0
@@ -170,6 +184,7 @@ def main():
     ap.add_argument("--jobs", type=int, default=2)
     ap.add_argument("--vehicles", nargs="+", choices=VEHICLES, default=VEHICLES, help="full matrix and flexible runs: these vehicles only")
     ap.add_argument("--tracks", nargs="+", default=None, help="full matrix and flexible runs: these track files only (e.g. curve-r300.yaml)")
+    ap.add_argument("--spectra", nargs="+", choices=SPECTRA, default=SPECTRA, help="full matrix: these irregularity spectra only")
     a = ap.parse_args()
     out = pathlib.Path(a.out).resolve()
     out.mkdir(parents=True, exist_ok=True)
@@ -189,7 +204,7 @@ def main():
             for track, speed, start, duration in SCENARIOS:
                 if a.tracks and track not in a.tracks:
                     continue
-                for spec in SPECTRA:
+                for spec in a.spectra:
                     jobs.append((veh, track, speed, start, duration, spec, "rigid", ()))
             for track, speed, start, duration in MEASURED:
                 if not a.tracks or track in a.tracks:

@@ -26,7 +26,7 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--out", default="out/crit-map")
     parser.add_argument("--scheduler", help="address of a running dask scheduler (default: a LocalCluster)")
-    parser.add_argument("--workers", type=int, help="LocalCluster worker processes (default: the cores)")
+    parser.add_argument("--workers", type=int, help="runs at a time on the LocalCluster (default: the cores)")
     parser.add_argument("--num", type=int, help="grid points per parameter (default: the study file's)")
     parser.add_argument("--duration", type=float, help="s per run of the searches (default: the study file's)")
     parser.add_argument("--resolution-kmh", type=float, help="the searches' resolution (default: the study file's)")

@@ -216,7 +216,10 @@ RunAssessmentInput MakeRunAssessmentInput(const CoupledModel& model, const RunPa
   for (const auto& body : model.vehicle.bodies) in.vehicle_mass_kg += body.mass;
   if (kappa > 1e-6) {
     // The arc: the metres around the sharpest point of all the run travels (from t = 0) where |κ|
-    // stays within 0.5 % of it (a clothoid's metres next to the arc differ by more).
+    // stays within 1 % of it, κ from the heading change over 10 m (the rails are tables sampled
+    // every metre or two, whose interpolation ripples |κ| by more than 1 % over one sample on a
+    // large radius). The arc's ends are then found to within about 5 m.
+    constexpr double kBaseM = 5.0;
     const TrackReference& ref = *model.reference;
     double s_lo = 1e300, s_hi = -1e300;
     for (int b : model.wheelsets) {
@@ -224,18 +227,18 @@ RunAssessmentInput MakeRunAssessmentInput(const CoupledModel& model, const RunPa
       s_lo = std::min(s_lo, s0);
       s_hi = std::max(s_hi, s0 + parameters.speed * parameters.duration);
     }
-    s_lo = std::max(s_lo, ref.s_begin() + kStepM);
-    s_hi = std::min(s_hi, ref.s_end() - kStepM);
+    s_lo = std::max(s_lo, ref.s_begin() + kBaseM);
+    s_hi = std::min(s_hi, ref.s_end() - kBaseM);
     double s_peak = s_lo, k_peak = 0.0;
     for (double s = s_lo; s <= s_hi; s += kStepM) {
-      const double k = AbsCurvature(ref, s, 0.5 * kStepM);
+      const double k = AbsCurvature(ref, s, kBaseM);
       if (k > k_peak) k_peak = k, s_peak = s;
     }
-    const auto on_arc = [&](double s) { return AbsCurvature(ref, s, 0.5 * kStepM) >= 0.995 * k_peak; };
+    const auto on_arc = [&](double s) { return AbsCurvature(ref, s, kBaseM) >= 0.99 * k_peak; };
     // The arc's ends, beyond the stretch travelled if it goes on.
     double a = s_peak, b = s_peak;
-    while (a - kStepM >= ref.s_begin() + kStepM && on_arc(a - kStepM)) a -= kStepM;
-    while (b + kStepM <= ref.s_end() - kStepM && on_arc(b + kStepM)) b += kStepM;
+    while (a - kStepM >= ref.s_begin() + kBaseM && on_arc(a - kStepM)) a -= kStepM;
+    while (b + kStepM <= ref.s_end() - kBaseM && on_arc(b + kStepM)) b += kStepM;
     const double s_mid = 0.5 * (a + b);
     const Eigen::Isometry3d X_WT = ref.FrameAt(s_mid);
     const Mat3& R_WT = X_WT.linear();

@@ -31,7 +31,7 @@
 ///
 /// Curving (docs/assessment.md §8): on a curve, the quasi-static values of its constant part —
 /// the frames after skip_time in which every wheelset is on the arc of the sharpest curve
-/// travelled (|κ| within 0.5 % of its largest value) — are the medians (P50) there of: each
+/// travelled (|κ| within 1 % of its largest value) — are the medians (P50) there of: each
 /// wheelset's lateral shift and angle of attack, each wheel's 20 Hz Y and Q and contact angle,
 /// and each axle's 20 Hz ΣY; with the share of frames in which a wheel's contact angle is at or
 /// above 45° (flange contact). Beside them the force balance of steady curving: the rails carry
