@@ -172,16 +172,18 @@ TEST(TravellingWindow, OnACantedIrregularCurveItGivesTheWholeCurvedTracksLoads) 
               "|Δy| ≤ %.2e m\n",
               1e-3 * q0, dq, dq / q0, dy, y_scale, dy / y_scale, d_z, z_scale, d_z / z_scale, d_y, y_rail_scale,
               d_y / y_rail_scale, own_weight_dy, dws);
-  // Measured (2026-12-25): |ΔQ| 4.4e-4 Q0, |ΔY| 2.9e-4 of |Y|max, the rail's deviation from the
-  // wheel's loads 8.5e-4 (vertical) and 9.0e-4 (lateral) of its largest value; the whole track's
-  // lateral sag under its own weight in the canted plane, 24 µm, moves the wheelset by as much and
-  // is the one difference the window leaves out. Tolerances: 3e-3 on the rail's deviations (the
-  // window's ends, 1e-3 in tests/track/track_window_test.cpp, plus the curvature's coupling of
-  // order L_c/R = 1.7e-3 at R = 600 m), 1.5e-3 on Q and 1e-3 on Y (three times the measured
-  // values). With the rail deviation left in the world frame instead of T, the test fails (ΔQ
-  // 2.3e-3 Q0, ΔY 1.2e-3, lateral deviation 85 %).
-  EXPECT_LT(dq / q0, 1.5e-3 * ferro::test::TolScale());
-  EXPECT_LT(dy / y_scale, 1e-3 * ferro::test::TolScale());
+  // Measured (2026-12-25, after the window's shift keeps the entering bay's state): |ΔQ| 7.0e-5
+  // Q0, |ΔY| 2.8e-4 of |Y|max, the rail's deviation from the wheel's loads 8.5e-4 (vertical) and
+  // 9.1e-4 (lateral) of its largest value; the whole track's lateral sag under its own weight in
+  // the canted plane, 24 µm, moves the wheelset by as much and is the one difference the window
+  // leaves out. Tolerances: 3e-3 on the rail's deviations (the window's ends, 1e-3 in
+  // tests/track/track_window_test.cpp, plus the curvature's coupling of order L_c/R = 1.7e-3 at
+  // R = 600 m), 3e-4 on Q and 8e-4 on Y (about three times the measured values). With the rail
+  // deviation left in the world frame instead of T, the test fails (ΔQ 2.3e-3 Q0, ΔY 1.2e-3,
+  // lateral deviation 85 %); with the old shift (the entering bay reset to the undisturbed
+  // state), ΔQ was 4.4e-4 Q0.
+  EXPECT_LT(dq / q0, 3e-4 * ferro::test::TolScale());
+  EXPECT_LT(dy / y_scale, 8e-4 * ferro::test::TolScale());
   EXPECT_LT(d_z / z_scale, 3e-3 * ferro::test::TolScale());
   EXPECT_LT(d_y / y_rail_scale, 3e-3 * ferro::test::TolScale());
 }
