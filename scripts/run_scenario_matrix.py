@@ -107,6 +107,11 @@ def run_one(ferro, out, vehicle, track, speed, start, duration, spectrum, flexib
             "limits_pass": s["limits_pass"],
             "Q0_kN": round(q0 / 1e3, 2),
         })
+        en = s.get("en14363") or {}
+        if en.get("wheels"):
+            # Contact chatter (docs/assessment.md §7.2): the fastest wheel-load change, in Q0/s.
+            row["max_Q_rate_Q0_per_s"] = round(max(w.get("Q_rate_rms_Q0_per_s", 0.0) for w in en["wheels"].values()))
+            row["chatter_wheels"] = len((en.get("contact_chatter") or {}).get("wheels", []))
         c = s.get("curving") or {}
         if c.get("evaluated"):
             # The quasi-static curving table of the arc (docs/assessment.md §7.1).

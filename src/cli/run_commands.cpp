@@ -164,6 +164,14 @@ void PrintSummary(const std::string& label, const std::string& summary_json) {
     std::cout << fmt::format("  EN 14363 (20 Hz, 2 m means): max (Y/Q)_2m {:.3f}, max (ΣY)_2m {:.2f} kN (limit {:.1f} kN); "
                              "all checks: {}\n",
                              y_q, 1e-3 * sum_y, 1e-3 * sum_y_limit, en["all_pass"] == true ? "pass" : "FAIL");
+    if (en.contains("contact_chatter") && !en["contact_chatter"]["wheels"].empty()) {
+      std::string list;
+      for (const auto& name : en["contact_chatter"]["wheels"]) list += (list.empty() ? "" : ", ") + name.get<std::string>();
+      std::cout << fmt::format("  warning: the contact of {} chatters (wheel load changing faster than {:.0f} Q0/s "
+                               "r.m.s.): the unfiltered maxima above are not physical there (summary.json "
+                               "en14363.notes)\n",
+                               list, Num(en["contact_chatter"], "threshold_Q0_per_s"));
+    }
   }
   if (j.contains("curving") && j["curving"]["evaluated"] == true) {
     // The leading wheelset's quasi-static curving and the worst wheel's (summary.json curving).

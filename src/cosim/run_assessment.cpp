@@ -376,6 +376,25 @@ RunAssessment AssessRun(const RunHistory& h, const RunAssessmentInput& in, const
       wr.unloading_pass = wr.max_unloading <= o.unloading_limit;
       r.all_pass = r.all_pass && wr.forces.y_over_q_pass && wr.q_max_pass && wr.y_qst_pass && wr.q_qst_pass &&
                    wr.unloading_pass;
+      // The unfiltered load's rate of change between frames (the chatter indicator): its r.m.s.
+      // over consecutive windows of kChatterWindow, the largest of them (a last window shorter
+      // than half of one joins the one before).
+      const auto q = seg(h.q_n.col(w));
+      const auto per_window = std::max<Eigen::Index>(2, std::llround(kChatterWindow * fs));
+      double sum_squares = 0.0;
+      Eigen::Index count = 0;
+      for (Eigen::Index k = 1; k < n; ++k) {
+        const double rate = (q[k] - q[k - 1]) * fs;
+        sum_squares += rate * rate;
+        ++count;
+        const bool last = k == n - 1;
+        if ((count == per_window && n - 1 - k >= per_window / 2) || last) {
+          wr.q_rate_rms = std::max(wr.q_rate_rms, std::sqrt(sum_squares / static_cast<double>(count)));
+          sum_squares = 0.0;
+          count = 0;
+        }
+      }
+      wr.chatter = wr.q_rate_rms > kChatterRate * q0;
       r.wheels.push_back(wr);
     }
     for (Eigen::Index k = 0; k < n_axles; ++k) {

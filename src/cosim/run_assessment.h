@@ -29,7 +29,12 @@
 /// The sliding means run over s_k(t) = s_k(0) + V t, so that every wheel's windows sit at the
 /// same distances travelled.
 ///
-/// Curving (docs/assessment.md §8): on a curve, the quasi-static values of its constant part —
+/// Contact chatter: per wheel the r.m.s. rate of change of the unfiltered Q, the largest over
+/// the section's 0.5 s windows;
+/// above kChatterRate Q0/s the run's unfiltered maxima of Q, Y/Q and ΣY are those of a contact
+/// rattling, not of rolling (WheelRunAssessment::chatter; docs/assessment.md §7.2).
+///
+/// Curving (docs/assessment.md §7.1): on a curve, the quasi-static values of its constant part —
 /// the frames after skip_time in which every wheelset is on the arc of the sharpest curve
 /// travelled (|κ| within 1 % of its largest value) — are the medians (P50) there of: each
 /// wheelset's lateral shift and angle of attack, each wheel's 20 Hz Y and Q and contact angle,
@@ -136,7 +141,23 @@ struct WheelRunAssessment {
   assessment::WheelForceLimits limits{};
   double max_unloading{0.0};   ///< −P0.15 of (Q_f − Q0)/Q0 (Q_f the 20 Hz low-passed Q).
   bool q_max_pass{true}, y_qst_pass{true}, q_qst_pass{true}, unloading_pass{true};
+  /// The unfiltered wheel load's rate of change ΔQ/Δt between frames: the largest of its
+  /// r.m.s. values over the section's windows of kChatterWindow, N/s; above kChatterRate · Q0 the
+  /// contact chatters (the file comment).
+  double q_rate_rms{0.0};
+  bool chatter{false};
 };
+
+/// The wheel-load rate (the largest r.m.s. of ΔQ/Δt over a window, in units of Q0 per second)
+/// above which a wheel's contact is reported as chattering: a sustained oscillation of amplitude
+/// Q0 at 56 Hz, which rolling on track does not make (the realistic-track runs, 1 ms frames:
+/// 17–110 Q0/s on rigid track, dipped welds included, 150–200 on the FE track's R = 300 m runs;
+/// a wheel rattling between its flange root and flange flank, 1100–1350 Q0/s;
+/// docs/assessment.md §7.2).
+inline constexpr double kChatterRate = 250.0;
+/// The window of that r.m.s., s: long enough that a wheel rolling over a dipped weld (a P2
+/// oscillation of 1.4 Q0 at 60 Hz lasting 50 ms: 120 Q0/s over the window) is not reported.
+inline constexpr double kChatterWindow = 0.5;
 
 /// Quasi-static curving on the constant part of the curve (see the file comment). Medians over
 /// the part; `evaluated` false (and `note` why) on straight track or when the part is shorter

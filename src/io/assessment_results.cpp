@@ -110,6 +110,7 @@ json WriteRunAssessment(const std::string& dir, const AssessmentNames& names, co
                    {"length_m", r.section_length_m},
                    {"curve_radius_m", Num(r.curve_radius_m)}};
   json wheels = json::object();
+  std::vector<std::string> chattering;
   for (size_t w = 0; w < r.wheels.size(); ++w) {
     const cosim::WheelRunAssessment& wr = r.wheels[w];
     json y_q = Statistics(wr.forces.y_over_q_2m);
@@ -121,7 +122,10 @@ json WriteRunAssessment(const std::string& dir, const AssessmentNames& names, co
                                {"Q_qst_N", Checked(wr.forces.q_qst_n, wr.limits.q_qst_n, wr.q_qst_pass)},
                                {"Q_max_N", Checked(wr.forces.q_max_n, wr.limits.q_max_n, wr.q_max_pass)},
                                {"unloading_dQ_over_Q", Checked(wr.max_unloading, options.unloading_limit,
-                                                               wr.unloading_pass)}};
+                                                               wr.unloading_pass)},
+                               {"Q_rate_rms_Q0_per_s", wr.q_rate_rms / input.static_wheel_loads[w]},
+                               {"contact_chatter", wr.chatter}};
+    if (wr.chatter) chattering.push_back(names.wheels[w]);
   }
   en["wheels"] = wheels;
   json axles = json::object();
@@ -159,7 +163,21 @@ json WriteRunAssessment(const std::string& dir, const AssessmentNames& names, co
                                    options.ride_limits.lateral_rms, options.ride_limits.vertical_rms)},
       {"bogie_frames", "reported without a limit (the instability criterion is not implemented)"}};
   en["all_pass"] = r.evaluated ? json(r.all_pass) : json(nullptr);
-  en["notes"] = r.notes;
+  // Contact chatter (docs/assessment.md §7.2): the wheels, and a note that says what it means.
+  en["contact_chatter"] = {{"wheels", chattering},
+                           {"threshold_Q0_per_s", cosim::kChatterRate},
+                           {"what", "r.m.s. of the unfiltered wheel load's rate of change over the section, in Q0/s"}};
+  std::vector<std::string> notes = r.notes;
+  if (!chattering.empty()) {
+    std::string list;
+    for (const std::string& name : chattering) list += (list.empty() ? "" : ", ") + name;
+    notes.push_back(fmt::format(
+        "the contact of {} chatters: its unfiltered wheel load changes faster than {} Q0/s r.m.s. (a sustained "
+        "oscillation of amplitude Q0 at 56 Hz); the unfiltered maxima of Q, Y/Q and sum Y are not physical there, "
+        "the 20 Hz and 2 m values much less affected (docs/validation.md, Realistic track)",
+        list, cosim::kChatterRate));
+  }
+  en["notes"] = notes;
 
   // 4. summary.json: en12299, and the per-point files of `ferro comfort`.
   json ride;

@@ -279,6 +279,35 @@ TEST(RunAssessment, RejectsAMismatchedInput) {
   EXPECT_THROW(AssessRun(h, in), Error);
 }
 
+TEST(RunAssessment, AWheelLoadOscillatingFasterThanRollingMakesIsReportedAsChatter) {
+  // Q = Q0 + A sin(2π f t) sampled at f_s: the frame-to-frame rate (q_k − q_{k−1}) f_s has the
+  // r.m.s. √2 A sin(π f/f_s) f_s over whole periods. Wheel 0: A = 0.5 Q0 at 200 Hz, 635 Q0/s
+  // (a contact rattling); wheel 1: A = 0.1 Q0 at 20 Hz, 8.9 Q0/s (rolling over a wavy rail);
+  // wheel 2: a P2-like burst at a dipped weld, 1.4 Q0 at 60 Hz for 50 ms (373 Q0/s while it
+  // lasts, 118 Q0/s over its 0.5 s window: not chatter); wheel 3 constant.
+  const double q0 = 60e3;
+  const auto q_of = [&](int w, double t) {
+    if (w == 0) return q0 + 0.5 * q0 * std::sin(2.0 * kPi * 200.0 * t);
+    if (w == 1) return q0 + 0.1 * q0 * std::sin(2.0 * kPi * 20.0 * t);
+    if (w == 2 && t >= 5.0 && t < 5.05) return q0 + 1.4 * q0 * std::sin(2.0 * kPi * 60.0 * (t - 5.0));
+    return q0;
+  };
+  const RunHistory h = MakeHistory(10.0, [](int, double) { return 0.0; }, q_of, FloorAtRest);
+  const RunAssessment r = AssessRun(h, Input(q0));
+  ASSERT_EQ(r.wheels.size(), 4u);
+  const auto expected = [&](double a, double f) { return std::sqrt(2.0) * a * std::sin(kPi * f / kFs) * kFs; };
+  // 9 s of whole periods (the section from t = 1 s): the mean of sin² is 1/2 to rounding, but
+  // the first difference starts one frame into the section: 1e-6 relative.
+  EXPECT_NEAR(r.wheels[0].q_rate_rms, expected(0.5 * q0, 200.0), 1e-6 * expected(0.5 * q0, 200.0));
+  EXPECT_NEAR(r.wheels[1].q_rate_rms, expected(0.1 * q0, 20.0), 1e-6 * expected(0.1 * q0, 20.0));
+  EXPECT_TRUE(r.wheels[0].chatter);
+  EXPECT_FALSE(r.wheels[1].chatter);
+  EXPECT_FALSE(r.wheels[2].chatter);
+  EXPECT_NEAR(r.wheels[2].q_rate_rms / q0, 118.0, 4.0);  // the burst's 3 periods in one window
+  EXPECT_FALSE(r.wheels[3].chatter);
+  EXPECT_DOUBLE_EQ(r.wheels[3].q_rate_rms, 0.0);
+}
+
 TEST(RunAssessment, CurvingTableIsTakenWhereEveryWheelsetIsOnTheArc) {
   // Wheelset 0 at s = 100 + 25 t, wheelset 1 2.5 m behind; the arc is s in [150, 300] m: both
   // wheelsets are on it for t in [2.1, 8.0] s. On the arc wheelset 0 is shifted by −5 mm and
