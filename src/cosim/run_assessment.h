@@ -150,10 +150,9 @@ struct WheelRunAssessment {
 
 /// The wheel-load rate (the largest r.m.s. of ΔQ/Δt over a window, in units of Q0 per second)
 /// above which a wheel's contact is reported as chattering: a sustained oscillation of amplitude
-/// Q0 at 56 Hz, which rolling on track does not make (the realistic-track runs, 1 ms frames:
-/// 17–110 Q0/s on rigid track, dipped welds included, 150–200 on the FE track's R = 300 m runs;
-/// a wheel rattling between its flange root and flange flank, 1100–1350 Q0/s;
-/// docs/assessment.md §7.2).
+/// Q0 at 56 Hz, which rolling on track does not make (the realistic-track runs: 17–110 Q0/s,
+/// dipped welds included; a wheel rattling between its flange root and flange flank,
+/// 1100–1350 Q0/s on rigid track and 430–550 Q0/s on the FE track; docs/assessment.md §7.2).
 inline constexpr double kChatterRate = 250.0;
 /// The window of that r.m.s., s: long enough that a wheel rolling over a dipped weld (a P2
 /// oscillation of 1.4 Q0 at 60 Hz lasting 50 ms: 120 Q0/s over the window) is not reported.
