@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 
 #include "assessment/comfort_weightings.h"
+#include "assessment/signal_statistics.h"
 #include "common/error.h"
 #include "math/rotation.h"
 #include "multibody/euler_parameters.h"
@@ -128,8 +129,8 @@ void RunHistoryRecorder::RestoreState(const std::string& prefix, const StateArch
     const Eigen::Index rows = a.GetMatrixRows(prefix + key, m);
     FERRO_THROW_UNLESS(rows == size, fmt::format("checkpoint: the run history's '{}' has {} rows, expected {}", key, rows, size));
   }
-  // The curving histories; a checkpoint written before they were recorded has none: zeros, and
-  // the curving table then starts where the resumed run does.
+  // The curving histories; a checkpoint written before they were recorded has none: NaN rows,
+  // which the curving table skips, so that it starts where the resumed run does.
   const std::array<std::pair<const char*, MatX*>, 3> curving = {
       {{"lateral_m", &h.lateral_m}, {"yaw_rad", &h.yaw_rad}, {"contact_angle_rad", &h.contact_angle_rad}}};
   for (const auto& [key, m] : curving) {
@@ -377,23 +378,16 @@ RunAssessment AssessRun(const RunHistory& h, const RunAssessmentInput& in, const
       r.all_pass = r.all_pass && wr.forces.y_over_q_pass && wr.q_max_pass && wr.y_qst_pass && wr.q_qst_pass &&
                    wr.unloading_pass;
       // The unfiltered load's rate of change between frames (the chatter indicator): its r.m.s.
-      // over consecutive windows of kChatterWindow, the largest of them (a last window shorter
-      // than half of one joins the one before).
-      const auto q = seg(h.q_n.col(w));
-      const auto per_window = std::max<Eigen::Index>(2, std::llround(kChatterWindow * fs));
-      double sum_squares = 0.0;
-      Eigen::Index count = 0;
-      for (Eigen::Index k = 1; k < n; ++k) {
-        const double rate = (q[k] - q[k - 1]) * fs;
-        sum_squares += rate * rate;
-        ++count;
-        const bool last = k == n - 1;
-        if ((count == per_window && n - 1 - k >= per_window / 2) || last) {
-          wr.q_rate_rms = std::max(wr.q_rate_rms, std::sqrt(sum_squares / static_cast<double>(count)));
-          sum_squares = 0.0;
-          count = 0;
-        }
-      }
+      // over consecutive windows of kChatterWindow, the largest of them; a remainder shorter
+      // than a window is covered by the window that ends with the section (the whole section
+      // when it is shorter than one window).
+      const VecX rate = (seg(h.q_n.col(w)).tail(n - 1) - seg(h.q_n.col(w)).head(n - 1)) * fs;
+      const Eigen::Index per_window = std::min(rate.size(), std::max<Eigen::Index>(2, std::llround(kChatterWindow * fs)));
+      VecX block_rms(rate.size() / per_window);
+      a::CalcBlockRms(rate, per_window, block_rms);
+      wr.q_rate_rms = block_rms.maxCoeff();
+      if (rate.size() % per_window != 0)
+        wr.q_rate_rms = std::max(wr.q_rate_rms, rate.tail(per_window).norm() / std::sqrt(static_cast<double>(per_window)));
       wr.chatter = wr.q_rate_rms > kChatterRate * q0;
       r.wheels.push_back(wr);
     }

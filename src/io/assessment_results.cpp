@@ -166,14 +166,15 @@ json WriteRunAssessment(const std::string& dir, const AssessmentNames& names, co
   // Contact chatter (docs/assessment.md §7.2): the wheels, and a note that says what it means.
   en["contact_chatter"] = {{"wheels", chattering},
                            {"threshold_Q0_per_s", cosim::kChatterRate},
-                           {"what", "r.m.s. of the unfiltered wheel load's rate of change over the section, in Q0/s"}};
+                           {"what", "the largest r.m.s., over the section's 0.5 s windows, of the unfiltered wheel load's rate of "
+                                    "change, in Q0/s (docs/assessment.md section 7.2)"}};
   std::vector<std::string> notes = r.notes;
   if (!chattering.empty()) {
     std::string list;
     for (const std::string& name : chattering) list += (list.empty() ? "" : ", ") + name;
     notes.push_back(fmt::format(
-        "the contact of {} chatters: its unfiltered wheel load changes faster than {} Q0/s r.m.s. (a sustained "
-        "oscillation of amplitude Q0 at 56 Hz); the unfiltered maxima of Q, Y/Q and sum Y are not physical there, "
+        "the contact of {} chatters: its unfiltered wheel load changes faster than {} Q0/s r.m.s. over 0.5 s (a "
+        "sustained oscillation of amplitude Q0 at 56 Hz); the unfiltered maxima of Q, Y/Q and sum Y are not physical there, "
         "the 20 Hz and 2 m values much less affected (docs/validation.md, Realistic track)",
         list, cosim::kChatterRate));
   }
@@ -234,7 +235,7 @@ json WriteRunAssessment(const std::string& dir, const AssessmentNames& names, co
         "medians (P50) over the frames with every wheelset on the arc, after skip_time: wheelset lateral shift y "
         "and angle of attack (yaw in T); per wheel the 20 Hz Y and Q (on the rail, T: Y + left, Q + down) and the "
         "largest contact's angle, with the share of frames at or above 45 deg (flange contact); per axle the 20 Hz "
-        "sum Y; the force balance of steady curving M (V^2 kappa - g) beside the sums (docs/assessment.md section 8)";
+        "sum Y; the force balance of steady curving M (V^2 kappa - g) beside the sums (docs/assessment.md section 7.1)";
     curving["radius_m"] = c.radius_m;
     curving["cant_angle_rad"] = c.cant_angle_rad;
     curving["arc_s_m"] = {c.arc_s_begin_m, c.arc_s_end_m};
