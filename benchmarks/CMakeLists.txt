@@ -2,6 +2,6 @@ file(GLOB _benches CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_benchmark.cpp
 foreach(_src ${_benches})
   get_filename_component(_name ${_src} NAME_WE)
   add_executable(${_name} ${_src})
-  target_link_libraries(${_name} PRIVATE ferro::io ferro::assessment benchmark::benchmark ferro_warnings)
+  target_link_libraries(${_name} PRIVATE ferro::analyses benchmark::benchmark ferro_warnings)
   target_compile_definitions(${_name} PRIVATE FERRO_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
 endforeach()

@@ -19,7 +19,7 @@
 #include "assessment/en14363.h"
 #include "assessment/ride_comfort.h"
 #include "cosim/run_assessment.h"
-#include "io/assessment_results.h"
+#include "results/assessment_results.h"
 
 namespace {
 
@@ -151,7 +151,7 @@ void BM_RunAssessmentWithFiles(benchmark::State& state) {
   // summary sections, as RunResultWriter::Finish does.
   const cosim::RunHistory h = DemonstrationHistory();
   const cosim::RunAssessmentInput in = DemonstrationInput();
-  io::AssessmentNames names;
+  results::AssessmentNames names;
   for (int a = 0; a < 4; ++a) {
     names.wheelsets.push_back(fmt::format("ws{}", a));
     names.wheels.push_back(fmt::format("ws{}.left", a));
@@ -163,7 +163,7 @@ void BM_RunAssessmentWithFiles(benchmark::State& state) {
   std::filesystem::create_directories(dir);
   for (auto _ : state) {
     const cosim::RunAssessment r = cosim::AssessRun(h, in);
-    const auto sections = io::WriteRunAssessment(dir, names, h, points, in, cosim::RunAssessmentOptions{}, r);
+    const auto sections = results::WriteRunAssessment(dir, names, h, points, in, cosim::RunAssessmentOptions{}, r);
     benchmark::DoNotOptimize(sections.size());
   }
   state.SetLabel("AssessRun + every file it writes");

@@ -1,4 +1,4 @@
-// Fuzz target: `--set key.path=value` overrides (io/override.h) applied to a shipped model
+// Fuzz target: `--set key.path=value` overrides (schema/override.h) applied to a shipped model
 // file of each kind, which is then read as usual.
 //
 // Input: byte 0 chooses the file (run, track, contact case, multibody); the rest holds one
@@ -9,7 +9,7 @@
 #include "fuzz/fuzz_input.h"
 #include "io/contact_case_file.h"
 #include "io/mbs_model_file.h"
-#include "io/override.h"
+#include "schema/override.h"
 #include "io/run_file.h"
 #include "io/track_model_file.h"
 
@@ -44,7 +44,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   for (std::string line; std::getline(lines, line);) arguments.push_back(line);
 
   ferro::fuzz::ReadExpectingOnlyInputErrors([&](ferro::Diagnostics* diagnostics) {
-    const std::vector<ferro::io::Override> overrides = ferro::io::ParseOverrideArguments(arguments, diagnostics);
+    const std::vector<ferro::schema::Override> overrides = ferro::schema::ParseOverrideArguments(arguments, diagnostics);
     switch (data[0] & 3) {
       case 0: ferro::io::ParseRunFile(kRun.text, "run.yaml", kRun.dir, overrides, diagnostics); break;
       case 1: ferro::io::ParseTrackModel(kTrack.text, "track.yaml", kTrack.dir, overrides, diagnostics); break;

@@ -1,4 +1,4 @@
-# The Python module `ferro`: the compiled part `ferro._core` (pybind11, over ferro::io and so the
+# The Python module `ferro`: the compiled part `ferro._core` (pybind11, over ferro::analyses and so the
 # same libraries as the CLI) beside the pure-Python package python/ferro/. The extension is built
 # into python/ferro/ of the build tree, so that PYTHONPATH=build/python imports the package
 # there; scripts/setup.sh installs both for /usr/bin/python3.
@@ -11,7 +11,7 @@ pybind11_add_module(ferro_python_core MODULE core_module.cpp)
 set_target_properties(ferro_python_core PROPERTIES
   OUTPUT_NAME _core
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/ferro)
-target_link_libraries(ferro_python_core PRIVATE ferro::io ferro_warnings)
+target_link_libraries(ferro_python_core PRIVATE ferro::analyses ferro_warnings)
 # The track program of a mapped run is the `ferro` CLI built beside the module.
 target_compile_definitions(ferro_python_core PRIVATE
   FERRO_CLI_PATH="$<TARGET_FILE:ferro>" FERRO_VERSION="${PROJECT_VERSION}")

@@ -1,5 +1,5 @@
 // ferro._core: the compiled half of the Python module `ferro`. It exposes the analyses of
-// io/analyses.h (the same calls the CLI makes) on loaded models; the pure-Python package
+// analyses/analyses.h (the same calls the CLI makes) on loaded models; the pure-Python package
 // (python/ferro/) turns the result files into numpy arrays and pandas DataFrames.
 //
 // Conventions:
@@ -26,13 +26,13 @@
 #include "common/diagnostics.h"
 #include "common/error.h"
 #include "contact/contact_geometry.h"
-#include "io/analyses.h"
+#include "analyses/analyses.h"
 #include "io/contact_case_file.h"
-#include "io/contact_results.h"
-#include "io/critical_speed_results.h"
+#include "results/contact_results.h"
+#include "results/critical_speed_results.h"
 #include "io/model_file_reference.h"
 #include "io/run_file.h"
-#include "io/test_zone.h"
+#include "results/test_zone.h"
 #include "io/track_model_file.h"
 
 namespace py = pybind11;
@@ -71,13 +71,13 @@ py::list DiagnosticList(const std::vector<Diagnostic>& items) {
 
 py::object ErrorsModule() { return py::module_::import("ferro.errors"); }
 
-io::ModelSource Source(const std::string& path, const std::optional<std::string>& text, const std::string& base_dir) {
+analyses::ModelSource Source(const std::string& path, const std::optional<std::string>& text, const std::string& base_dir) {
   return {path, text, base_dir};
 }
 
-std::vector<io::Override> Overrides(const std::vector<std::string>& arguments) {
+std::vector<schema::Override> Overrides(const std::vector<std::string>& arguments) {
   Diagnostics d;
-  auto overrides = io::ParseOverrideArguments(arguments, &d);
+  auto overrides = schema::ParseOverrideArguments(arguments, &d);
   ThrowIfErrors(d);
   return overrides;
 }
@@ -101,7 +101,7 @@ struct Loaded {
    an io::Load… function; its errors become one DiagnosticsError, its warnings stay on the result. */
 template <class LoadFn>
 auto Load(const std::string& path, const std::vector<std::string>& overrides, LoadFn load) {
-  const std::vector<io::Override> parsed = Overrides(overrides);
+  const std::vector<schema::Override> parsed = Overrides(overrides);
   Diagnostics d;
   auto value = load(parsed, &d);
   ThrowIfErrors(d);
@@ -109,10 +109,10 @@ auto Load(const std::string& path, const std::vector<std::string>& overrides, Lo
   return Loaded<T>{path, std::move(value), Warnings(d)};
 }
 
-using LoadedTrack = Loaded<io::LoadedTrack>;
+using LoadedTrack = Loaded<analyses::LoadedTrack>;
 using LoadedMbs = Loaded<io::MbsSpec>;
-using LoadedContact = Loaded<io::LoadedContactCase>;
-using LoadedRunModel = Loaded<io::LoadedRun>;
+using LoadedContact = Loaded<analyses::LoadedContactCase>;
+using LoadedRunModel = Loaded<analyses::LoadedRun>;
 
 /* Calls the Python progress callback with the GIL held, at most every `interval` s of wall time
    (and always at the last call), and checks for Ctrl-C. A callback that raises or returns False
@@ -174,18 +174,18 @@ class ProgressObserver final : public cosim::RunObserver {
   double t_end_;
 };
 
-io::TrackChoice ParseTrackChoice(const std::string& s) {
-  if (s == "file") return io::TrackChoice::kFile;
-  if (s == "flexible") return io::TrackChoice::kFlexible;
-  if (s == "rigid") return io::TrackChoice::kRigid;
-  if (s == "both") return io::TrackChoice::kBoth;
+analyses::TrackChoice ParseTrackChoice(const std::string& s) {
+  if (s == "file") return analyses::TrackChoice::kFile;
+  if (s == "flexible") return analyses::TrackChoice::kFlexible;
+  if (s == "rigid") return analyses::TrackChoice::kRigid;
+  if (s == "both") return analyses::TrackChoice::kBoth;
   throw InputError("track: expected one of {file, flexible, rigid, both}, got '" + s + "'");
 }
 
-io::DeploymentChoice ParseDeploymentChoice(const std::string& s) {
-  if (s == "file") return io::DeploymentChoice::kFile;
-  if (s == "in_process") return io::DeploymentChoice::kInProcess;
-  if (s == "mapped") return io::DeploymentChoice::kMapped;
+analyses::DeploymentChoice ParseDeploymentChoice(const std::string& s) {
+  if (s == "file") return analyses::DeploymentChoice::kFile;
+  if (s == "in_process") return analyses::DeploymentChoice::kInProcess;
+  if (s == "mapped") return analyses::DeploymentChoice::kMapped;
   throw InputError("deployment: expected one of {file, in_process, mapped}, got '" + s + "'");
 }
 
@@ -196,7 +196,7 @@ io::DeploymentChoice ParseDeploymentChoice(const std::string& s) {
   throw DiagnosticsError(d);
 }
 
-py::dict ContactSummary(const io::ContactRunSummary& s) {
+py::dict ContactSummary(const results::ContactRunSummary& s) {
   py::dict out;
   out["steps"] = s.steps;
   out["contacts"] = s.contacts;
@@ -251,7 +251,7 @@ PYBIND11_MODULE(_core, m) {
       .def_property_readonly("tracks",
                              [](const LoadedRunModel& t) {
                                std::vector<std::string> labels;
-                               for (auto f : t.value->model.run.tracks) labels.emplace_back(io::TrackLabel(f));
+                               for (auto f : t.value->model.run.tracks) labels.emplace_back(analyses::TrackLabel(f));
                                return labels;
                              })
       .def_property_readonly("duration", [](const LoadedRunModel& t) { return t.value->model.run.duration; });
@@ -261,25 +261,25 @@ PYBIND11_MODULE(_core, m) {
   const auto load_args = [](auto load) {
     return [load](const std::string& path, std::optional<std::string> text, const std::string& base_dir,
                   const std::vector<std::string>& overrides) {
-      return Load(path, overrides, [&](const std::vector<io::Override>& parsed, Diagnostics* d) {
+      return Load(path, overrides, [&](const std::vector<schema::Override>& parsed, Diagnostics* d) {
         return load(Source(path, text, base_dir), parsed, d);
       });
     };
   };
-  m.def("load_track", load_args(io::LoadTrackFile), py::arg("path"), py::arg("text"), py::arg("base_dir"),
+  m.def("load_track", load_args(analyses::LoadTrackFile), py::arg("path"), py::arg("text"), py::arg("base_dir"),
         py::arg("overrides"));
-  m.def("load_mbs", load_args(io::LoadMbsFile), py::arg("path"), py::arg("text"), py::arg("base_dir"),
+  m.def("load_mbs", load_args(analyses::LoadMbsFile), py::arg("path"), py::arg("text"), py::arg("base_dir"),
         py::arg("overrides"));
-  m.def("load_contact", load_args(io::LoadContactCaseFile), py::arg("path"), py::arg("text"), py::arg("base_dir"),
+  m.def("load_contact", load_args(analyses::LoadContactCaseFile), py::arg("path"), py::arg("text"), py::arg("base_dir"),
         py::arg("overrides"));
   m.def(
       "load_run",
       [](const std::string& path, std::optional<std::string> text, const std::string& base_dir,
          const std::vector<std::string>& overrides, const std::string& track, const std::string& deployment) {
-        return Load(path, overrides, [&](const std::vector<io::Override>& parsed, Diagnostics* d) {
+        return Load(path, overrides, [&](const std::vector<schema::Override>& parsed, Diagnostics* d) {
           // Building the coupled model (FE track assembly) takes a while: let other threads run.
           py::gil_scoped_release release;
-          return io::LoadRunAndModel(Source(path, text, base_dir), parsed, ParseTrackChoice(track),
+          return analyses::LoadRunAndModel(Source(path, text, base_dir), parsed, ParseTrackChoice(track),
                                      ParseDeploymentChoice(deployment), d);
         });
       },
@@ -300,10 +300,10 @@ PYBIND11_MODULE(_core, m) {
   m.def(
       "track_static",
       [](const LoadedTrack& model, const std::string& out_dir) {
-        io::TrackStaticRun r;
+        analyses::TrackStaticRun r;
         {
           py::gil_scoped_release release;
-          r = io::RunTrackStatic(*model.value, out_dir);
+          r = analyses::RunTrackStatic(*model.value, out_dir);
         }
         py::dict out;
         out["nodes"] = r.num_nodes;
@@ -319,10 +319,10 @@ PYBIND11_MODULE(_core, m) {
       "track_dynamic",
       [](const LoadedTrack& model, const std::string& out_dir, py::object progress) {
         Progress p(std::move(progress));
-        io::TrackDynamicRun r;
+        analyses::TrackDynamicRun r;
         {
           py::gil_scoped_release release;
-          r = io::RunTrackDynamic(model.path, *model.value, out_dir,
+          r = analyses::RunTrackDynamic(model.path, *model.value, out_dir,
                                   nullptr, [&](long i, long n, double) { return p.Report(i, n, i == n); });
         }
         p.RethrowIfStopped();
@@ -334,10 +334,10 @@ PYBIND11_MODULE(_core, m) {
       [](LoadedMbs& model, const std::string& out_dir, py::object progress) {
         Progress p(std::move(progress));
         const double t_end = model.value->simulation.t_end;
-        io::MbsRun r;
+        analyses::MbsRun r;
         {
           py::gil_scoped_release release;
-          r = io::RunMbs(model.value.get(), out_dir, [&](const multibody::OutputSample& s, double) {
+          r = analyses::RunMbs(model.value.get(), out_dir, [&](const multibody::OutputSample& s, double) {
             return p.Report(s.state->t, t_end, s.state->t >= t_end - 1e-12);
           });
         }
@@ -354,10 +354,10 @@ PYBIND11_MODULE(_core, m) {
   // A wheel off its rail in a sweep is reported at the key of the range that put it there.
   const auto contact_analysis = [](auto analysis, const char* range_key) {
     return [analysis, range_key](const LoadedContact& c, const std::string& out_dir) {
-      io::ContactRunSummary s;
+      results::ContactRunSummary s;
       try {
         py::gil_scoped_release release;
-        io::MakeOutputDirectory(out_dir);
+        analyses::MakeOutputDirectory(out_dir);
         s = analysis(c.value->spec, c.value->geometry, out_dir);
       } catch (const contact::NoContactError& e) {
         RethrowAsInput(e, c.path, range_key);
@@ -365,8 +365,8 @@ PYBIND11_MODULE(_core, m) {
       return ContactSummary(s);
     };
   };
-  m.def("contact", contact_analysis(io::RunContactSweep, "sweep.lateral_mm"), py::arg("case"), py::arg("out_dir"));
-  m.def("conicity", contact_analysis(io::RunConicity, "conicity.lateral_range_mm"), py::arg("case"),
+  m.def("contact", contact_analysis(results::RunContactSweep, "sweep.lateral_mm"), py::arg("case"), py::arg("out_dir"));
+  m.def("conicity", contact_analysis(results::RunConicity, "conicity.lateral_range_mm"), py::arg("case"),
         py::arg("out_dir"));
   m.def(
       "run",
@@ -377,7 +377,7 @@ PYBIND11_MODULE(_core, m) {
         std::vector<std::tuple<std::string, bool, std::string>> runs;
         {
           py::gil_scoped_release release;
-          io::RunOnEveryTrack(*model.value, out_dir, false, {executable}, &observer,
+          analyses::RunOnEveryTrack(*model.value, out_dir, false, {executable}, &observer,
                               [&](const std::string& label, const cosim::RunOutcome& outcome, const std::string& summary) {
                                 runs.emplace_back(label, outcome.completed, summary);
                               },
@@ -396,7 +396,7 @@ PYBIND11_MODULE(_core, m) {
         std::vector<std::pair<std::string, cosim::CriticalSpeedSearch>> searches;
         {
           py::gil_scoped_release release;
-          searches = io::RunCriticalSpeedSearches(*model.value, out_dir, {executable}, &observer, nullptr);
+          searches = analyses::RunCriticalSpeedSearches(*model.value, out_dir, {executable}, &observer, nullptr);
         }
         p.RethrowIfStopped();
         py::list out;
@@ -406,7 +406,7 @@ PYBIND11_MODULE(_core, m) {
           d["found"] = s.found();
           d["critical_speed_kmh"] = s.found() ? py::cast(3.6 * s.critical_speed()) : py::none();
           d["highest_stable_kmh"] = 3.6 * s.highest_stable;
-          d["note"] = s.found() ? std::string() : io::CriticalSpeedNote(s);
+          d["note"] = s.found() ? std::string() : results::CriticalSpeedNote(s);
           out.append(d);
         }
         return out;
@@ -415,8 +415,8 @@ PYBIND11_MODULE(_core, m) {
   m.def(
       "test_zone",
       [](const std::vector<std::string>& runs, const std::string& out_dir, const std::string& track) {
-        const io::TestZone zone = io::AssessTestZone(runs, track);
-        io::WriteTestZone(zone, out_dir);
+        const results::TestZone zone = results::AssessTestZone(runs, track);
+        results::WriteTestZone(zone, out_dir);
         return zone.all_pass;
       },
       py::arg("runs"), py::arg("out_dir"), py::arg("track"));
@@ -429,7 +429,7 @@ PYBIND11_MODULE(_core, m) {
         {
           py::gil_scoped_release release;
           // Without a progress callback the runs of a speed go two at a time, as on the command line.
-          diagrams = io::RunStabilityDiagrams(*model.value, out_dir, {executable},
+          diagrams = analyses::RunStabilityDiagrams(*model.value, out_dir, {executable},
                                               progress.is_none() ? nullptr : &observer, nullptr);
         }
         p.RethrowIfStopped();

@@ -1,7 +1,7 @@
 """Loading models and running the analyses of ferro from Python.
 
 Every function here calls the C++ library through ferro._core, which makes the same calls as
-the `ferro` CLI (io/analyses.h): the same reader, the same overrides, the same engines and the
+the `ferro` CLI (analyses/analyses.h): the same reader, the same overrides, the same engines and the
 same result writers. A run writes the CLI's result files into its folder (``out``, or a fresh
 temporary folder) and the Result reads them back as pandas DataFrames with the CSV files'
 columns, so nothing is computed twice and the numbers are those of the CLI.

@@ -1,7 +1,6 @@
 // Helpers shared by the commands of `ferro`: diagnostics reporting and loading a track model.
 
 #include <iostream>
-#include <set>
 #include <string>
 
 #include "cli/commands.h"
@@ -9,14 +8,11 @@
 
 namespace ferro::cli {
 
-void ReportDiagnostics(const Diagnostics& diagnostics) {
-  // The commands report after each stage (read, build) with the same collection: each warning
-  // is printed once.
-  static std::set<std::string> printed;
+void ReportDiagnostics(Diagnostics* diagnostics) {
   std::string errors;
-  for (const auto& d : diagnostics.items()) {
+  for (const auto& d : diagnostics->TakeUnreported()) {
     if (d.severity == Diagnostic::Severity::kWarning) {
-      if (printed.insert(d.Format()).second) std::cerr << d.Format() << '\n';
+      std::cerr << d.Format() << '\n';
     } else {
       errors += d.Format() + "\n";
     }
@@ -24,12 +20,12 @@ void ReportDiagnostics(const Diagnostics& diagnostics) {
   if (!errors.empty()) throw InputError(errors);
 }
 
-io::LoadedTrack LoadTrack(const std::string& path, const std::vector<std::string>& sets) {
+analyses::LoadedTrack LoadTrack(const std::string& path, const std::vector<std::string>& sets) {
   Diagnostics diagnostics;
-  const std::vector<io::Override> overrides = io::ParseOverrideArguments(sets, &diagnostics);
-  std::unique_ptr<const io::LoadedTrack> loaded;
-  if (!diagnostics.has_errors()) loaded = io::LoadTrackFile(io::ModelSource::File(path), overrides, &diagnostics);
-  ReportDiagnostics(diagnostics);
+  const std::vector<schema::Override> overrides = schema::ParseOverrideArguments(sets, &diagnostics);
+  std::unique_ptr<const analyses::LoadedTrack> loaded;
+  if (!diagnostics.has_errors()) loaded = analyses::LoadTrackFile(analyses::ModelSource::File(path), overrides, &diagnostics);
+  ReportDiagnostics(&diagnostics);
   return *loaded;
 }
 

@@ -39,7 +39,7 @@ int RunComfort(const ComfortOptions& o) {
   ferro::Diagnostics d;
   ferro::io::AccelerationRecord record;
   ferro::io::ReadAccelerationRecord(o.record_path, &d, &record);
-  ferro::cli::ReportDiagnostics(d);
+  ferro::cli::ReportDiagnostics(&d);
 
   a::RideComfortOptions options;
   options.cc_window_s = o.cc_window_s;
@@ -54,7 +54,7 @@ int RunComfort(const ComfortOptions& o) {
     d.Error({o.record_path, 0, 0}, "comfort.record",
             fmt::format("record too short; expected at least one {} s block ({:.0f} samples), got {} samples ({:.6g} s)",
                         options.block_s, options.block_s * record.fs_hz, n, duration));
-  ferro::cli::ReportDiagnostics(d);
+  ferro::cli::ReportDiagnostics(&d);
   if (record.fs_hz < kRecommendedRateHz)
     std::cerr << fmt::format("{}: warning: comfort.record: sampled at {:.6g} Hz; the digital weightings deviate from "
                              "the analogue EN 12299 ones by more than 0.1 dB above 16-32 Hz below {} Hz "

@@ -9,8 +9,8 @@
 #include <CLI/CLI.hpp>
 
 #include "common/diagnostics.h"
-#include "io/analyses.h"
-#include "io/plot_scripts.h"
+#include "analyses/analyses.h"
+#include "results/plot_scripts.h"
 #include "io/track_model_file.h"
 #include "track/track_model.h"
 #include "track/track_spec.h"
@@ -27,11 +27,12 @@ struct Command {
   std::function<int()> run{};
 };
 
-/// Prints the warnings of `diagnostics` to stderr and throws InputError with every error (one
-/// per line) if there is any.
-void ReportDiagnostics(const Diagnostics& diagnostics);
+/// Prints the warnings recorded in `diagnostics` since its last report to stderr and throws
+/// InputError with those errors (one per line) if there is any. A command reports after each
+/// stage (read, build, run) with the same collection, so each item is printed once.
+void ReportDiagnostics(Diagnostics* diagnostics);
 
-using LoadedTrack = io::LoadedTrack;
+using LoadedTrack = analyses::LoadedTrack;
 
 /// Reads and validates a track model file; every input problem becomes one InputError.
 LoadedTrack LoadTrack(const std::string& path, const std::vector<std::string>& sets);

@@ -14,9 +14,9 @@
 #include "cli/commands.h"
 #include "common/diagnostics.h"
 #include "common/error.h"
-#include "io/analyses.h"
+#include "analyses/analyses.h"
 #include "io/contact_case_file.h"
-#include "io/contact_results.h"
+#include "results/contact_results.h"
 #include "contact/profile.h"
 #include "contact/profile_reader.h"
 #include "io/track_model_file.h"
@@ -33,17 +33,17 @@ struct ContactOptions {
 };
 
 /* Loads the case and builds the geometry; every input problem becomes one InputError. */
-std::unique_ptr<const ferro::io::LoadedContactCase> Load(const ContactOptions& o) {
+std::unique_ptr<const ferro::analyses::LoadedContactCase> Load(const ContactOptions& o) {
   ferro::Diagnostics d;
-  const std::vector<ferro::io::Override> overrides = ferro::io::ParseOverrideArguments(o.sets, &d);
-  std::unique_ptr<const ferro::io::LoadedContactCase> loaded;
-  if (!d.has_errors()) loaded = ferro::io::LoadContactCaseFile(ferro::io::ModelSource::File(o.case_path), overrides, &d);
-  ferro::cli::ReportDiagnostics(d);
+  const std::vector<ferro::schema::Override> overrides = ferro::schema::ParseOverrideArguments(o.sets, &d);
+  std::unique_ptr<const ferro::analyses::LoadedContactCase> loaded;
+  if (!d.has_errors()) loaded = ferro::analyses::LoadContactCaseFile(ferro::analyses::ModelSource::File(o.case_path), overrides, &d);
+  ferro::cli::ReportDiagnostics(&d);
   return loaded;
 }
 
 void Plot(const std::string& mode, const std::string& out_dir) {
-  ferro::io::RunPlotScript({"plot_contact.py", {mode, out_dir}, "the CSV results are complete"});
+  ferro::results::RunPlotScript({"plot_contact.py", {mode, out_dir}, "the CSV results are complete"});
 }
 
 /* A wheel off its rail comes from the input (a sweep range beyond the profiles): exit code 2. */
@@ -54,11 +54,11 @@ void Plot(const std::string& mode, const std::string& out_dir) {
 
 int RunContact(const ContactOptions& o) {
   const auto c = Load(o);
-  ferro::io::MakeOutputDirectory(o.out_dir);
+  ferro::analyses::MakeOutputDirectory(o.out_dir);
   std::cout << ferro::io::FormatResolvedContactCase(c->spec) << "\n";
-  ferro::io::ContactRunSummary summary;
+  ferro::results::ContactRunSummary summary;
   try {
-    summary = ferro::io::RunContactSweep(c->spec, c->geometry, o.out_dir);
+    summary = ferro::results::RunContactSweep(c->spec, c->geometry, o.out_dir);
   } catch (const ferro::contact::NoContactError& e) {
     RethrowAsInput(e, o, "sweep.lateral_mm");
   }
@@ -72,11 +72,11 @@ int RunContact(const ContactOptions& o) {
 
 int RunConicity(const ContactOptions& o) {
   const auto c = Load(o);
-  ferro::io::MakeOutputDirectory(o.out_dir);
+  ferro::analyses::MakeOutputDirectory(o.out_dir);
   std::cout << ferro::io::FormatResolvedContactCase(c->spec) << "\n";
-  ferro::io::ContactRunSummary summary;
+  ferro::results::ContactRunSummary summary;
   try {
-    summary = ferro::io::RunConicity(c->spec, c->geometry, o.out_dir);
+    summary = ferro::results::RunConicity(c->spec, c->geometry, o.out_dir);
   } catch (const ferro::contact::NoContactError& e) {
     RethrowAsInput(e, o, "conicity.lateral_range_mm");
   }
@@ -115,7 +115,7 @@ int RunProfile(const ProfileOptions& o) {
   c::ProfileOptions po;
   po.smoothing_length = o.smoothing_mm * 1e-3;
   const c::Profile p = c::Profile::Build(*points, po);
-  ferro::io::MakeOutputDirectory(o.out_dir);
+  ferro::analyses::MakeOutputDirectory(o.out_dir);
   const bool wheel = ro.kind == c::ProfileKind::kWheel;
   std::cout << fmt::format("{} profile {} ({} format): {} points, y from {:.3f} to {:.3f} mm, z from {:.3f} to {:.3f} mm "
                            "(frame P: y towards the field side, z up{})\n",

@@ -14,7 +14,7 @@
 #include "common/diagnostics.h"
 #include "common/error.h"
 #include "common/interrupt.h"
-#include "io/analyses.h"
+#include "analyses/analyses.h"
 #include "io/mbs_model_file.h"
 #include "multibody/mbs_simulator.h"
 
@@ -34,23 +34,23 @@ struct MbsOptions {
 
 std::unique_ptr<ferro::io::MbsSpec> LoadModel(const MbsOptions& o) {
   ferro::Diagnostics diagnostics;
-  const std::vector<ferro::io::Override> overrides = ferro::io::ParseOverrideArguments(o.sets, &diagnostics);
-  ferro::cli::ReportDiagnostics(diagnostics);
-  auto spec = ferro::io::LoadMbsFile(ferro::io::ModelSource::File(o.model_path), overrides, &diagnostics);
-  ferro::cli::ReportDiagnostics(diagnostics);
+  const std::vector<ferro::schema::Override> overrides = ferro::schema::ParseOverrideArguments(o.sets, &diagnostics);
+  ferro::cli::ReportDiagnostics(&diagnostics);
+  auto spec = ferro::analyses::LoadMbsFile(ferro::analyses::ModelSource::File(o.model_path), overrides, &diagnostics);
+  ferro::cli::ReportDiagnostics(&diagnostics);
   return spec;
 }
 
 int RunMbs(const MbsOptions& o) {
   using Clock = std::chrono::steady_clock;
   const auto spec = LoadModel(o);
-  ferro::io::MakeOutputDirectory(o.out_dir);
+  ferro::analyses::MakeOutputDirectory(o.out_dir);
   std::cout << "# Resolved configuration (defaults included) of " << o.model_path << "\n" << spec->resolved << std::flush;
   const auto start = Clock::now();
   auto last_print = start;
   const double t_end = spec->simulation.t_end;
   ferro::InstallInterruptHandlers();
-  const ferro::io::MbsRun run = ferro::io::RunMbs(spec.get(), o.out_dir, [&](const mb::OutputSample& s, double balance) {
+  const ferro::analyses::MbsRun run = ferro::analyses::RunMbs(spec.get(), o.out_dir, [&](const mb::OutputSample& s, double balance) {
     const auto now = Clock::now();
     const bool last = s.state->t >= t_end - 1e-12;
     if (!o.quiet && (last || std::chrono::duration<double>(now - last_print).count() > 1.0 || s.state->t == 0.0)) {
@@ -80,7 +80,7 @@ int RunMbs(const MbsOptions& o) {
   std::cout << fmt::format("done: {} samples, {} right-hand-side evaluations, {:.3f} s wall\n", run.samples,
                            run.rhs_evaluations, run.wall_seconds);
   if (!o.no_plots) {
-    ferro::io::RunPlotScript({"plot_mbs.py", {o.out_dir}, "the CSV, JSON and VTK results are complete"});
+    ferro::results::RunPlotScript({"plot_mbs.py", {o.out_dir}, "the CSV, JSON and VTK results are complete"});
   }
   std::cout << fmt::format("results: {}/bodies.csv, forces.csv, joints.csv, energy.csv, summary.json{}{}\n", o.out_dir,
                            spec->vtk_every > 0 ? ", mbs.pvd + vtk/" : "", o.no_plots ? "" : ", *.png");

@@ -1,6 +1,6 @@
 // The report commands of `ferro`: report (the plots of a run folder by scripts/plot_run.py and
-// its self-contained HTML page, io/run_report.h) and test-zone (the EN 14363 statistical
-// evaluation of several runs, io/test_zone.h).
+// its self-contained HTML page, results/run_report.h) and test-zone (the EN 14363 statistical
+// evaluation of several runs, results/test_zone.h).
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -11,8 +11,8 @@
 #include <fmt/format.h>
 
 #include "cli/commands.h"
-#include "io/run_report.h"
-#include "io/test_zone.h"
+#include "results/run_report.h"
+#include "results/test_zone.h"
 
 namespace {
 
@@ -23,9 +23,9 @@ struct ReportOptions {
 
 int RunReport(const ReportOptions& o) {
   if (!o.no_plots) {
-    ferro::io::RunPlotScript({"plot_run.py", {o.dir}, "the report has the tables without them"});
+    ferro::results::RunPlotScript({"plot_run.py", {o.dir}, "the report has the tables without them"});
   }
-  const ferro::io::RunReportInfo info = ferro::io::WriteRunReport(o.dir);
+  const ferro::results::RunReportInfo info = ferro::results::WriteRunReport(o.dir);
   std::cout << fmt::format("report: {} ({} track model(s), {} plot(s), {} failed check(s))\n", info.path, info.tracks,
                            info.images, info.failed_checks);
   return ferro::cli::kExitOk;
@@ -38,12 +38,12 @@ struct TestZoneOptions {
 };
 
 int RunTestZone(const TestZoneOptions& o) {
-  const ferro::io::TestZone zone = ferro::io::AssessTestZone(o.inputs, o.track);
-  ferro::io::WriteTestZone(zone, o.out_dir);
+  const ferro::results::TestZone zone = ferro::results::AssessTestZone(o.inputs, o.track);
+  ferro::results::WriteTestZone(zone, o.out_dir);
   std::cout << fmt::format("test zone: {} sections\n", zone.sections.size());
   std::cout << fmt::format("{:<26} {:>11} {:>11} {:>5} {:>11} {:>11} {:>11}  {}\n", "quantity", "mean", "std dev", "k",
                            "estimate", "largest", "limit", "");
-  for (const ferro::io::TestZoneQuantity& q : zone.quantities)
+  for (const ferro::results::TestZoneQuantity& q : zone.quantities)
     std::cout << fmt::format("{:<26} {:>11.4g} {:>11.4g} {:>5.1f} {:>11.4g} {:>11.4g} {:>11}  {}\n", q.name,
                              q.estimate.mean, q.estimate.std_dev, q.estimate.k, q.estimate.estimate,
                              q.estimate.largest, q.has_limit ? fmt::format("{:.4g}", q.limit) : std::string("none"),

@@ -22,8 +22,8 @@
 #include "cosim/critical_speed.h"
 #include "cosim/mapped_channel.h"
 #include "cosim/mapped_deployment.h"
-#include "io/analyses.h"
-#include "io/critical_speed_results.h"
+#include "analyses/analyses.h"
+#include "results/critical_speed_results.h"
 #include "io/run_file.h"
 
 namespace fs = std::filesystem;
@@ -51,12 +51,12 @@ class InterruptObserver final : public ferro::cosim::RunObserver {
 };
 
 /* Reads the run file and everything it names; every input problem becomes one InputError. */
-std::unique_ptr<const ferro::io::LoadedRun> Load(const RunOptions& o, bool force_flexible) {
-  using ferro::io::DeploymentChoice;
-  using ferro::io::TrackChoice;
+std::unique_ptr<const ferro::analyses::LoadedRun> Load(const RunOptions& o, bool force_flexible) {
+  using ferro::analyses::DeploymentChoice;
+  using ferro::analyses::TrackChoice;
   ferro::Diagnostics d;
-  const auto overrides = ferro::io::ParseOverrideArguments(o.sets, &d);
-  ferro::cli::ReportDiagnostics(d);
+  const auto overrides = ferro::schema::ParseOverrideArguments(o.sets, &d);
+  ferro::cli::ReportDiagnostics(&d);
   TrackChoice track = o.track == "flexible" ? TrackChoice::kFlexible
                       : o.track == "rigid"  ? TrackChoice::kRigid
                       : o.track == "both"   ? TrackChoice::kBoth
@@ -65,19 +65,19 @@ std::unique_ptr<const ferro::io::LoadedRun> Load(const RunOptions& o, bool force
   const DeploymentChoice deployment = o.deployment == "mapped"       ? DeploymentChoice::kMapped
                                       : o.deployment == "in_process" ? DeploymentChoice::kInProcess
                                                                      : DeploymentChoice::kFile;
-  ferro::io::ModelSource source = ferro::io::ModelSource::File(o.run_path);
+  ferro::analyses::ModelSource source = ferro::analyses::ModelSource::File(o.run_path);
   if (!o.base_dir.empty()) {  // a run built from text, handed to the track program (io::RunMapped)
     std::ifstream in(o.run_path, std::ios::binary);
     source.text = std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
     source.base_dir = o.base_dir;
   }
-  auto loaded = ferro::io::LoadRunAndModel(source, overrides, track, deployment, &d);
-  ferro::cli::ReportDiagnostics(d);
+  auto loaded = ferro::analyses::LoadRunAndModel(source, overrides, track, deployment, &d);
+  ferro::cli::ReportDiagnostics(&d);
   return loaded;
 }
 
 /* The track program of a mapped run: this program's track-server subcommand. */
-ferro::io::TrackProgram SelfAsTrackProgram() {
+ferro::analyses::TrackProgram SelfAsTrackProgram() {
   std::error_code ec;
   const fs::path p = fs::read_symlink("/proc/self/exe", ec);
   return {ec ? std::string("ferro") : p.string()};
@@ -237,7 +237,7 @@ int RunRun(const RunOptions& o) {
   std::string last_label, last_failure;
   ferro::InstallInterruptHandlers();
   InterruptObserver interrupt;
-  ferro::io::RunOnEveryTrack(
+  ferro::analyses::RunOnEveryTrack(
       *loaded, o.out_dir, !o.quiet, SelfAsTrackProgram(), &interrupt,
       [&](const std::string& label, const ferro::cosim::RunOutcome& outcome, const std::string& summary) {
         PrintSummary(label, summary);
@@ -255,7 +255,7 @@ int RunRun(const RunOptions& o) {
     return ferro::InterruptExitCode(signal);
   }
   if (!o.no_plots) {
-    ferro::io::RunPlotScript({"plot_run.py", {o.out_dir}, "the CSV, JSON and VTK results are complete"});
+    ferro::results::RunPlotScript({"plot_run.py", {o.out_dir}, "the CSV, JSON and VTK results are complete"});
   }
   std::cout << fmt::format("results: {}/{{flexible,rigid}}/ wheelsets.csv, wheels.csv, axles.csv, carbody.csv, "
                            "rails.csv, floor_*.csv, en14363_*.csv, comfort/, summary.json, vehicle/{}; one HTML "
@@ -267,7 +267,7 @@ int RunRun(const RunOptions& o) {
 int RunTrackServer(const RunOptions& o) {
   auto loaded = Load(o, true);
   ferro::cosim::MappedChannelOptions channel_options;
-  channel_options.spin_time = 2e-3;  // as the vehicle program's end (io::RunOnTrack)
+  channel_options.spin_time = 2e-3;  // as the vehicle program's end (analyses::RunOnTrack)
   ferro::cosim::MappedChannel channel = ferro::cosim::MappedChannel::Open(o.exchange, 60.0, channel_options);
   try {
     const long steps = ferro::cosim::RunTrackProgram(loaded->model, loaded->model.run.duration, &channel);
@@ -283,7 +283,7 @@ int RunTrackServer(const RunOptions& o) {
 /* The plot of a speed sweep's folder (critical-speed, stability-diagram) by its script; a
    missing plot is a warning, the CSV and JSON are complete. */
 void PlotSweep(const char* script, const std::string& out_dir) {
-  ferro::io::RunPlotScript({script, {out_dir}, "the CSV and JSON results are complete"});
+  ferro::results::RunPlotScript({script, {out_dir}, "the CSV and JSON results are complete"});
 }
 
 /* The critical-speed search (cosim/critical_speed.h) on each track model, with a result folder
@@ -299,13 +299,13 @@ int RunCriticalSpeed(const RunOptions& o) {
   const auto loaded = Load(o, false);
   ferro::InstallInterruptHandlers();
   std::string stopped;
-  const auto searches = ferro::io::RunCriticalSpeedSearches(
+  const auto searches = ferro::analyses::RunCriticalSpeedSearches(
       *loaded, o.out_dir, SelfAsTrackProgram(), nullptr,
       [&](const std::string& label, const ferro::cosim::CriticalSpeedRun& r) {
         if (!o.quiet)
           std::cout << fmt::format("  {:<8} {:6.1f} km/h: {} (slowest decay {:+.3f} 1/s; {})\n", label, 3.6 * r.speed,
                                    r.stable ? "stable" : "HUNTING", r.slowest_decay_rate,
-                                   ferro::io::CriticalSpeedVerdicts(r))
+                                   ferro::results::CriticalSpeedVerdicts(r))
                     << std::flush;
       },
       &stopped);
@@ -315,7 +315,7 @@ int RunCriticalSpeed(const RunOptions& o) {
     std::cout << fmt::format("{}: critical speed {}\n", label,
                              s.found() ? fmt::format("{:.1f} km/h (stable at {:.1f} km/h)", 3.6 * s.critical_speed(),
                                                      3.6 * s.highest_stable)
-                                       : ferro::io::CriticalSpeedNote(s));
+                                       : ferro::results::CriticalSpeedNote(s));
   if (!o.no_plots) PlotSweep("plot_critical_speed.py", o.out_dir);
   return ferro::cli::kExitOk;
 }
@@ -327,13 +327,13 @@ int RunStabilityDiagram(const RunOptions& o) {
   const ferro::cosim::StabilityDiagramSpec& spec = loaded->spec.stability_diagram;
   ferro::InstallInterruptHandlers();
   std::string stopped;
-  const auto diagrams = ferro::io::RunStabilityDiagrams(
+  const auto diagrams = ferro::analyses::RunStabilityDiagrams(
       *loaded, o.out_dir, SelfAsTrackProgram(), nullptr,
       [&](const std::string& label, const ferro::cosim::CriticalSpeedRun& r, double y0) {
         if (!o.quiet)
           std::cout << fmt::format("  {:<8} {:6.1f} km/h from {:g} mm: {} (end amplitude {:.3f} mm; {})\n", label,
                                    3.6 * r.speed, 1e3 * y0, r.stable ? "stable" : "HUNTING", 1e3 * r.max_amplitude_end,
-                                   ferro::io::CriticalSpeedVerdicts(r))
+                                   ferro::results::CriticalSpeedVerdicts(r))
                     << std::flush;
       },
       &stopped);

@@ -19,7 +19,7 @@
 
 namespace {
 
-/* Replaces this process by Python (io::kPythonInterpreter) -m ferro.study with `args`. The package of the
+/* Replaces this process by Python (results::kPythonInterpreter) -m ferro.study with `args`. The package of the
    build tree comes first on PYTHONPATH, so that the module matches this program. */
 int RunStudy(const std::vector<std::string>& args) {
   const std::string build_python = FERRO_PYTHON_DIR;
@@ -28,14 +28,14 @@ int RunStudy(const std::vector<std::string>& args) {
     const std::string path = old && *old ? build_python + ":" + old : build_python;
     setenv("PYTHONPATH", path.c_str(), 1);
   }
-  std::vector<std::string> argv_strings = {ferro::io::kPythonInterpreter, "-m", "ferro.study"};
+  std::vector<std::string> argv_strings = {ferro::results::kPythonInterpreter, "-m", "ferro.study"};
   argv_strings.insert(argv_strings.end(), args.begin(), args.end());
   std::vector<char*> argv;
   for (std::string& s : argv_strings) argv.push_back(s.data());
   argv.push_back(nullptr);
   std::cout << std::flush;
   execv(argv[0], argv.data());
-  std::cerr << "ferro: error: cannot start " << ferro::io::kPythonInterpreter << " -m ferro.study (" << std::strerror(errno)
+  std::cerr << "ferro: error: cannot start " << ferro::results::kPythonInterpreter << " -m ferro.study (" << std::strerror(errno)
             << "); run scripts/setup.sh, which installs the Python module\n";
   return ferro::cli::kExitRuntime;
 }

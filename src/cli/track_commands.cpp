@@ -16,13 +16,13 @@
 #include "common/diagnostics.h"
 #include "common/error.h"
 #include "contact/contact_geometry.h"
-#include "io/analyses.h"
-#include "io/calculix_deck.h"
+#include "analyses/analyses.h"
+#include "calculix/calculix_deck.h"
 #include "io/contact_case_file.h"
 #include "io/mbs_model_file.h"
 #include "io/model_file_reference.h"
 #include "io/run_file.h"
-#include "io/static_results.h"
+#include "results/static_results.h"
 #include "io/track_model_file.h"
 #include "track/static_analysis.h"
 #include "track/track_model.h"
@@ -40,7 +40,7 @@ struct TrackOptions {
   bool no_plots = false;
 };
 
-using ferro::io::BuildTrackModel;
+using ferro::analyses::BuildTrackModel;
 using ferro::cli::LoadTrack;
 using ferro::cli::LoadedTrack;
 
@@ -48,13 +48,13 @@ using ferro::cli::LoadedTrack;
    build what it describes, print the resolved file. */
 int CheckOtherKind(ferro::io::ModelFileKind kind, const std::string& model_path, const std::vector<std::string>& sets) {
   ferro::Diagnostics d;
-  const std::vector<ferro::io::Override> overrides = ferro::io::ParseOverrideArguments(sets, &d);
-  ferro::cli::ReportDiagnostics(d);
+  const std::vector<ferro::schema::Override> overrides = ferro::schema::ParseOverrideArguments(sets, &d);
+  ferro::cli::ReportDiagnostics(&d);
   std::string resolved, summary;
   switch (kind) {
     case ferro::io::ModelFileKind::kMultibody: {
       const ferro::io::MbsSpec spec = ferro::io::LoadMbsModel(model_path, overrides, &d);
-      ferro::cli::ReportDiagnostics(d);
+      ferro::cli::ReportDiagnostics(&d);
       resolved = spec.resolved;
       summary = fmt::format("{} bodies, {} joints, {} force elements", spec.model.bodies.size(), spec.model.joints.size(),
                             spec.model.elements.size());
@@ -62,18 +62,18 @@ int CheckOtherKind(ferro::io::ModelFileKind kind, const std::string& model_path,
     }
     case ferro::io::ModelFileKind::kContactCase: {
       const ferro::io::ContactCaseSpec spec = ferro::io::LoadContactCase(model_path, overrides, &d);
-      ferro::cli::ReportDiagnostics(d);
+      ferro::cli::ReportDiagnostics(&d);
       ferro::contact::WheelsetTrackGeometry::Build(spec.setup, &d);
-      ferro::cli::ReportDiagnostics(d);
+      ferro::cli::ReportDiagnostics(&d);
       resolved = ferro::io::FormatResolvedContactCase(spec);
       summary = "the wheelset seats on the rails";
       break;
     }
     case ferro::io::ModelFileKind::kRun: {
       const ferro::io::RunFileSpec spec = ferro::io::LoadRunFile(model_path, overrides, &d);
-      ferro::cli::ReportDiagnostics(d);
+      ferro::cli::ReportDiagnostics(&d);
       const ferro::cosim::CoupledModel model = ferro::io::BuildCoupledModel(spec, &d);
-      ferro::cli::ReportDiagnostics(d);
+      ferro::cli::ReportDiagnostics(&d);
       resolved = ferro::io::FormatResolvedRun(spec);
       summary = fmt::format("vehicle, contact and track files read; {} wheelsets", model.wheelsets.size());
       break;
@@ -102,9 +102,9 @@ int RunCheck(const std::string& model_path, const std::vector<std::string>& sets
 int RunTrackStatic(const std::string& model_path, const std::string& out_dir, const std::vector<std::string>& sets,
                    bool plots) {
   const LoadedTrack loaded = LoadTrack(model_path, sets);
-  ferro::io::MakeOutputDirectory(out_dir);
+  ferro::analyses::MakeOutputDirectory(out_dir);
   std::cout << "# Resolved model (defaults included)\n" << loaded.resolved << "\n";
-  const ferro::io::TrackStaticRun run = ferro::io::RunTrackStatic(loaded, out_dir);
+  const ferro::analyses::TrackStaticRun run = ferro::analyses::RunTrackStatic(loaded, out_dir);
   const auto& solution = run.solution;
   std::cout << fmt::format("mesh and assembly: {} nodes, {} DOFs, {} beams, {} springs ({:.3f} s)\n", run.num_nodes,
                            run.num_dofs, run.num_beams, run.num_springs, run.build_seconds);
@@ -127,7 +127,7 @@ int RunTrackStatic(const std::string& model_path, const std::string& out_dir, co
                              p.rail == ferro::track::RailSide::kLeft ? "left" : "right", p.s, d[0], d[1], d[2]);
   }
   if (plots) {
-    ferro::io::RunPlotScript({"plot_track_static.py", {out_dir}, "the CSV, JSON and VTK results are complete"});
+    ferro::results::RunPlotScript({"plot_track_static.py", {out_dir}, "the CSV, JSON and VTK results are complete"});
   }
   std::cout << fmt::format("results: {}/summary.json, nodes.csv, track_undeformed.vtk, track_deformed.vtk{}\n",
                            out_dir, plots ? ", *.png" : "");
@@ -136,7 +136,7 @@ int RunTrackStatic(const std::string& model_path, const std::string& out_dir, co
 
 int RunExportCcx(const std::string& model_path, const std::string& out_dir, const std::vector<std::string>& sets) {
   const LoadedTrack loaded = LoadTrack(model_path, sets);
-  ferro::io::MakeOutputDirectory(out_dir);
+  ferro::analyses::MakeOutputDirectory(out_dir);
   const auto model = BuildTrackModel(loaded.spec);
   ferro::VecX loads = ferro::VecX::Zero(model.mesh().num_dofs());
   for (const auto& load : loaded.spec.static_loads)
@@ -144,7 +144,7 @@ int RunExportCcx(const std::string& model_path, const std::string& out_dir, cons
   std::optional<ferro::Vec3> gravity;
   if (loaded.spec.static_analysis.include_gravity) gravity = ferro::Vec3(0.0, 0.0, -loaded.spec.constants.gravity);
   const std::string deck = (fs::path(out_dir) / "track.inp").string();
-  ferro::io::WriteCalculixDeck(model.mesh(), loads, gravity, deck);
+  ferro::calculix::WriteCalculixDeck(model.mesh(), loads, gravity, deck);
   std::cout << fmt::format("CalculiX deck written: {} (run: cd {} && ccx track)\n", deck, out_dir);
   return kExitOk;
 }

@@ -19,9 +19,9 @@
 #include "common/diagnostics.h"
 #include "common/error.h"
 #include "common/interrupt.h"
-#include "io/analyses.h"
-#include "io/dynamic_results.h"
-#include "io/static_results.h"
+#include "analyses/analyses.h"
+#include "results/dynamic_results.h"
+#include "results/static_results.h"
 #include "io/track_model_file.h"
 #include "track/track_dynamics.h"
 #include "track/track_modes.h"
@@ -43,7 +43,7 @@ struct Options {
 };
 
 using Loaded = ferro::cli::LoadedTrack;
-using ferro::io::BuildTrackModel;
+using ferro::analyses::BuildTrackModel;
 using ferro::cli::LoadTrack;
 
 void PrepareOut(const std::string& dir, const Loaded& loaded) {
@@ -56,7 +56,7 @@ void PrepareOut(const std::string& dir, const Loaded& loaded) {
 
 void Plot(bool plots, const std::string& script, const std::string& dir) {
   if (!plots) return;
-  ferro::io::RunPlotScript({script, {dir}, "the CSV and VTK results are complete"});
+  ferro::results::RunPlotScript({script, {dir}, "the CSV and VTK results are complete"});
 }
 
 /* A one-line progress bar with the time remaining, on stderr. */
@@ -93,9 +93,9 @@ int RunTrackDynamic(const Options& o) {
   Progress progress(!o.no_progress);
   const auto start = Clock::now();
   ferro::InstallInterruptHandlers();
-  const ferro::io::TrackDynamicRun run = ferro::io::RunTrackDynamic(
+  const ferro::analyses::TrackDynamicRun run = ferro::analyses::RunTrackDynamic(
       o.model_path, loaded, o.out_dir,
-      [&](const ferro::io::TrackDynamicSetup& setup) {
+      [&](const ferro::analyses::TrackDynamicSetup& setup) {
         const auto& c = setup.dynamics->integrator().coefficients();
         std::cout << fmt::format("mesh and assembly: {} nodes, {} DOFs ({:.2f} s)\n", setup.num_nodes, setup.num_dofs,
                                  setup.build_seconds);
@@ -145,7 +145,7 @@ int RunTrackModes(const Options& o) {
                            model.mesh().num_dofs(), ms.num_modes, ms.shift_hz);
   const auto modes = ferro::track::CalcModes(model.system().K, model.system().M, ms.num_modes, ms.shift_hz);
   std::cout << fmt::format("{} modes in {:.2f} s\n", ms.num_modes, std::chrono::duration<double>(Clock::now() - t0).count());
-  ferro::io::WriteModesCsv(model, modes, (fs::path(o.out_dir) / "modes.csv").string());
+  ferro::results::WriteModesCsv(model, modes, (fs::path(o.out_dir) / "modes.csv").string());
   for (int i = 0; i < modes.frequencies_hz.size(); ++i) {
     const auto ch = ferro::track::ClassifyMode(model, modes.shapes.col(i));
     std::cout << fmt::format("  mode {:3d}: {:9.3f} Hz  {}\n", i + 1, modes.frequencies_hz[i], ch.label);
@@ -157,7 +157,7 @@ int RunTrackModes(const Options& o) {
     for (int k = 0; k < phi.size(); ++k)
       if (k % 6 < 3) umax = std::max(umax, std::abs(phi[k]));
     if (umax > 0) phi *= 1.0 / umax;  // largest translation 1 m, drawn at scale 0.1
-    ferro::io::WriteTrackVtk(model, phi, 0.1, (fs::path(o.out_dir) / fmt::format("vtk/mode_{:03d}.vtk", i + 1)).string());
+    ferro::results::WriteTrackVtk(model, phi, 0.1, (fs::path(o.out_dir) / fmt::format("vtk/mode_{:03d}.vtk", i + 1)).string());
   }
   Plot(!o.no_plots, "plot_track_modes.py", o.out_dir);
   std::cout << fmt::format("results: {}/modes.csv, vtk/mode_*.vtk{}\n", o.out_dir, o.no_plots ? "" : ", modes.png");
@@ -175,7 +175,7 @@ int RunTrackReceptance(const Options& o) {
   const auto r = ferro::track::CalcReceptance(model, rs, [&](int done, int total) {
     progress.Update(done, total, fmt::format("frequency {}/{}", done, total), done == total);
   });
-  ferro::io::WriteReceptance(r, o.out_dir);
+  ferro::results::WriteReceptance(r, o.out_dir);
   std::cout << fmt::format("points: above the sleeper at s = {} m, mid-span at s = {} m; pinned-pinned formula "
                            "f_pp = {:.1f} Hz\n",
                            r.sleeper_s, r.mid_span_s, r.pinned_pinned_hz);

@@ -20,7 +20,7 @@
 
 #include "cli/commands.h"
 #include "common/error.h"
-#include "io/static_results.h"
+#include "results/static_results.h"
 #include "track/alignment.h"
 #include "track/irregularities.h"
 #include "track/rail_curve.h"
@@ -75,12 +75,12 @@ int RunTrackGeometry(const GeometryOptions& o) {
     throw ferro::InputError(fmt::format("--spacing: error: expected a sample spacing > 0 m, got {}\n", o.spacing));
   const ferro::cli::LoadedTrack loaded = ferro::cli::LoadTrack(o.model_path, o.sets);
   const auto& spec = loaded.spec;
-  const auto model = ferro::io::BuildTrackModel(spec);
+  const auto model = ferro::analyses::BuildTrackModel(spec);
   const double length = model.length();
 
   ferro::Diagnostics diagnostics;
   const auto field = ferro::track::IrregularityField::Build(spec.irregularities, 0.0, length, &diagnostics);
-  ferro::cli::ReportDiagnostics(diagnostics);
+  ferro::cli::ReportDiagnostics(&diagnostics);
   const auto t_build = Clock::now();
 
   std::error_code ec;
@@ -234,7 +234,7 @@ int RunTrackGeometry(const GeometryOptions& o) {
   if (!p) throw ferro::Error("cannot write psd.csv");
 
   // 3. The mesh (node positions as the preprocessor built them).
-  ferro::io::WriteTrackVtk(model, ferro::VecX::Zero(model.mesh().num_dofs()), 0.0, (out / "track_mesh.vtk").string());
+  ferro::results::WriteTrackVtk(model, ferro::VecX::Zero(model.mesh().num_dofs()), 0.0, (out / "track_mesh.vtk").string());
   const auto t_end = Clock::now();
 
   // 4. summary.json.
@@ -301,7 +301,7 @@ int RunTrackGeometry(const GeometryOptions& o) {
                                c["sigma_D2_mm"]["spectral"].get<double>());
   bool plots = !o.no_plots;
   if (plots) {
-    plots = ferro::io::RunPlotScript(
+    plots = ferro::results::RunPlotScript(
         {"plot_track_geometry.py", {o.out_dir}, "the CSV, JSON and VTK results are complete"});
   }
   std::cout << fmt::format("results: {}/geometry.csv, psd.csv, track_mesh.vtk, summary.json{}\n", o.out_dir,

@@ -25,6 +25,12 @@ void Diagnostics::Warning(const SourceLocation& where, std::string key_path, std
 
 bool Diagnostics::has_errors() const { return error_count() > 0; }
 
+std::vector<Diagnostic> Diagnostics::TakeUnreported() {
+  std::vector<Diagnostic> fresh(items_.begin() + static_cast<std::ptrdiff_t>(reported_), items_.end());
+  reported_ = items_.size();
+  return fresh;
+}
+
 int Diagnostics::error_count() const {
   int n = 0;
   for (const auto& d : items_) n += d.severity == Diagnostic::Severity::kError ? 1 : 0;

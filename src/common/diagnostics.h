@@ -6,6 +6,7 @@
 /// Message format:
 ///   <file>:<line>:<col>: error: <key.path>: <what is wrong>; expected <x>, got <y>[; hint: <h>]
 
+#include <cstddef>
 #include <string>
 #include <utility>
 #include <vector>
@@ -43,6 +44,10 @@ class Diagnostics {
   int error_count() const;
   const std::vector<Diagnostic>& items() const { return items_; }
 
+  /// The items recorded since the last call, marked reported: a command that reports after each
+  /// stage (read, build, run) with one collection prints each item once.
+  std::vector<Diagnostic> TakeUnreported();
+
   /// All diagnostics, one per line.
   std::string Format() const;
 
@@ -51,6 +56,7 @@ class Diagnostics {
 
  private:
   std::vector<Diagnostic> items_;
+  std::size_t reported_{0};  ///< items_[0, reported_) were taken by TakeUnreported
 };
 
 /// Where each value of an input was written, by key path ("run.speed_kmh", "bodies[2].inertia"),

@@ -2,7 +2,7 @@
 /// @file SIGINT (Ctrl-C) and SIGTERM during a run. The handler only records the signal (a
 /// lock-free atomic, async-signal-safe); the caller's progress callback or run observer polls
 /// InterruptSignal() (a relaxed load, no allocation) and returns false, which stops the run at
-/// the next step or output (io/analyses.h: StepProgressFn, RunObserver::OnFrame). The analyses
+/// the next step or output (analyses/analyses.h: StepProgressFn, RunObserver::OnFrame). The analyses
 /// read it only to word the "failure" of an interrupted run's summary.json. A second signal
 /// more than 0.5 s after the first ends the program at once (its default action); one sooner is
 /// the same stop request delivered twice (to the program and to its process group, as `timeout`

@@ -113,7 +113,7 @@ class WheelsetLateralRecorder final : public RunObserver {
 };
 
 /// AnalyseHunting of each recorded wheelset after parameters.skip_time at parameters.speed, as
-/// summary.json reports it (io/run_results.h). A record the analysis rejects (too few samples
+/// summary.json reports it (results/run_results.h). A record the analysis rejects (too few samples
 /// after the skip) gives kNotAnalysed with its message as the note and NaN rates and amplitudes.
 std::vector<HuntingMetrics> AnalyseRecordedHunting(const WheelsetLateralRecorder& recorder,
                                                    const RunParameters& parameters);

@@ -6,7 +6,7 @@
 
 #include <fmt/format.h>
 
-#include "io/csv_table.h"
+#include "schema/csv_table.h"
 
 namespace ferro::io {
 namespace {
@@ -37,9 +37,9 @@ bool ParseAccelerationRecord(std::string_view text, const std::string& file, Dia
                              AccelerationRecord* out) {
   *out = AccelerationRecord{};
   out->file = file;
-  CsvTable table;
+  schema::CsvTable table;
   const int errors_before = diagnostics->error_count();
-  const bool parsed = ParseCsvTable(text, file, {}, kKey, diagnostics, &table);
+  const bool parsed = schema::ParseCsvTable(text, file, {}, kKey, diagnostics, &table);
   if (table.header_line == 0) {
     if (diagnostics->error_count() == errors_before)
       diagnostics->Error({file, 0, 0}, kKey, fmt::format("the file has no header; expected {}, got none", kExpectedHeader));
@@ -147,7 +147,7 @@ bool ParseAccelerationRecord(std::string_view text, const std::string& file, Dia
 bool ReadAccelerationRecord(const std::string& path, Diagnostics* diagnostics, AccelerationRecord* out) {
   std::string text, why;
   bool missing = false;
-  if (!ReadWholeFile(path, &text, &why, &missing)) {
+  if (!schema::ReadWholeFile(path, &text, &why, &missing)) {
     diagnostics->Error({path, 0, 0}, kKey,
                        fmt::format("cannot read the acceleration record ({}); expected a readable CSV file, got '{}'",
                                    why, path));

@@ -11,8 +11,8 @@
 
 #include "common/error.h"
 #include "contact/profile_reader.h"
-#include "io/schema.h"
-#include "io/yaml_util.h"
+#include "schema/schema.h"
+#include "schema/yaml_util.h"
 
 namespace ferro::io {
 namespace {
@@ -33,14 +33,14 @@ const std::vector<std::pair<const char*, std::string>> kFormats = {
 bool ParseRatio(const std::string& t, double* angle) {
   const auto colon = t.find(':');
   if (colon == std::string::npos) return false;
-  const auto a = internal::ParseFiniteDouble(t.substr(0, colon)), b = internal::ParseFiniteDouble(t.substr(colon + 1));
+  const auto a = schema::internal::ParseFiniteDouble(t.substr(0, colon)), b = schema::internal::ParseFiniteDouble(t.substr(colon + 1));
   if (!a || !b || !(*a > 0) || !(*b > 0)) return false;
   *angle = std::atan(*a / *b);
   return true;
 }
 std::string FormatRatio(double angle) {
   return angle == 0.0 ? std::string("0")
-                      : fmt::format("\"1:{}\"", internal::FormatDouble(std::round(1.0 / std::tan(angle) * 1e6) / 1e6));
+                      : fmt::format("\"1:{}\"", schema::internal::FormatDouble(std::round(1.0 / std::tan(angle) * 1e6) / 1e6));
 }
 
 /* flange_back_mm: auto → NaN (the profile's first point). */
@@ -217,8 +217,8 @@ void DeclareConicity(Archive* a, ConicitySpec* c) {
             m->Check("to", [c] {
               return c->amplitude_to > c->lateral_range
                          ? fmt::format("expected an amplitude <= lateral_range_mm ({} mm), got {} mm",
-                                       internal::FormatDouble(c->lateral_range * 1e3),
-                                       internal::FormatDouble(c->amplitude_to * 1e3))
+                                       schema::internal::FormatDouble(c->lateral_range * 1e3),
+                                       schema::internal::FormatDouble(c->amplitude_to * 1e3))
                          : std::string();
             });
             m->Check("from", [c] {
@@ -289,7 +289,7 @@ double ContactSweepSpec::YawAt(int step, int n_steps) const {
 }
 
 ContactCaseSpec ParseContactCase(const std::string& yaml_text, const std::string& virtual_path,
-                                 const std::string& base_dir, const std::vector<Override>& overrides,
+                                 const std::string& base_dir, const std::vector<schema::Override>& overrides,
                                  Diagnostics* diagnostics) {
   ContactCaseSpec spec;
   spec.file = virtual_path;
@@ -326,7 +326,7 @@ ContactCaseSpec ParseContactCase(const std::string& yaml_text, const std::string
   return spec;
 }
 
-ContactCaseSpec LoadContactCase(const std::string& path, const std::vector<Override>& overrides,
+ContactCaseSpec LoadContactCase(const std::string& path, const std::vector<schema::Override>& overrides,
                                 Diagnostics* diagnostics) {
   std::ifstream in(path, std::ios::binary);
   if (!in) {

@@ -47,7 +47,7 @@
 
 #include "common/diagnostics.h"
 #include "contact/wheel_rail_contact.h"
-#include "io/schema.h"
+#include "schema/schema.h"
 #include "io/track_model_file.h"
 
 namespace ferro::io {
@@ -88,18 +88,18 @@ struct ContactCaseSpec {
 
 /// Reads and validates the case file at `path` with `overrides`; profiles are loaded and
 /// validated too. Every problem goes to `diagnostics`.
-ContactCaseSpec LoadContactCase(const std::string& path, const std::vector<Override>& overrides,
+ContactCaseSpec LoadContactCase(const std::string& path, const std::vector<schema::Override>& overrides,
                                 Diagnostics* diagnostics);
 
 /// Same from a string; relative profile paths against `base_dir`.
 ContactCaseSpec ParseContactCase(const std::string& yaml_text, const std::string& virtual_path,
-                                 const std::string& base_dir, const std::vector<Override>& overrides,
+                                 const std::string& base_dir, const std::vector<schema::Override>& overrides,
                                  Diagnostics* diagnostics);
 
 /// The resolved case, every key with its value (SI-suffixed as in the file), as YAML text.
 std::string FormatResolvedContactCase(const ContactCaseSpec& spec);
 
-/// The contact case file's schema (io/schema.h); profile files resolve against `*base_dir`.
+/// The contact case file's schema (schema/schema.h); profile files resolve against `*base_dir`.
 void DeclareContactCase(schema::Archive* a, ContactCaseSpec* spec, const std::string* base_dir);
 
 }  // namespace ferro::io

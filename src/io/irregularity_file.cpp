@@ -5,7 +5,7 @@
 
 #include <fmt/format.h>
 
-#include "io/csv_table.h"
+#include "schema/csv_table.h"
 
 namespace ferro::io {
 namespace {
@@ -59,9 +59,9 @@ bool ReadMeasuredIrregularity(const std::string& path, const SourceLocation& ref
                               track::MeasuredIrregularitySpec* spec, Diagnostics* diagnostics) {
   spec->s.clear();
   spec->value.clear();
-  CsvTable table;
+  schema::CsvTable table;
   const int errors_before = diagnostics->error_count();
-  const bool parsed = ReadCsvTable(path, {}, kKey, referenced_at, diagnostics, &table);
+  const bool parsed = schema::ReadCsvTable(path, {}, kKey, referenced_at, diagnostics, &table);
   if (table.header_line == 0) return false;  // unreadable or empty: reported
   const int header_line = table.header_line;
   if (table.columns.size() != 2) {

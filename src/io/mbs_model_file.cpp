@@ -9,8 +9,8 @@
 #include <fmt/format.h>
 
 #include "common/text.h"
-#include "io/schema.h"
-#include "io/yaml_util.h"
+#include "schema/schema.h"
+#include "schema/yaml_util.h"
 
 namespace ferro::io {
 namespace {
@@ -321,15 +321,15 @@ std::string Normal(const std::string& path) { return fs::path(path).lexically_no
    `subsystems.<name>.file.<rest>=v` is handed to subsystem <name>'s file as `<rest>=v` (so
    `subsystems.bogie.file.subsystems.box.file.<rest>` reaches a file the bogie file names). */
 struct SplitOverrides {
-  std::vector<Override> own{};
-  std::vector<std::pair<std::string, std::vector<Override>>> by_subsystem{};
+  std::vector<schema::Override> own{};
+  std::vector<std::pair<std::string, std::vector<schema::Override>>> by_subsystem{};
 };
 
-SplitOverrides SplitSubsystemOverrides(const std::vector<Override>& overrides) {
+SplitOverrides SplitSubsystemOverrides(const std::vector<schema::Override>& overrides) {
   constexpr std::string_view kPrefix = "subsystems.";
   constexpr std::string_view kFile = ".file.";
   SplitOverrides out;
-  for (const Override& o : overrides) {
+  for (const schema::Override& o : overrides) {
     const std::string& k = o.key_path;
     const std::size_t file_at = k.compare(0, kPrefix.size(), kPrefix) == 0 ? k.find(kFile, kPrefix.size()) : std::string::npos;
     if (file_at == std::string::npos || file_at == kPrefix.size()) {
@@ -339,7 +339,7 @@ SplitOverrides SplitSubsystemOverrides(const std::vector<Override>& overrides) {
     const std::string name = k.substr(kPrefix.size(), file_at - kPrefix.size());
     auto entry = std::find_if(out.by_subsystem.begin(), out.by_subsystem.end(), [&](const auto& e) { return e.first == name; });
     if (entry == out.by_subsystem.end()) entry = out.by_subsystem.insert(entry, {name, {}});
-    entry->second.push_back(Override{k.substr(file_at + kFile.size()), o.value});
+    entry->second.push_back(schema::Override{k.substr(file_at + kFile.size()), o.value});
   }
   return out;
 }
@@ -355,11 +355,11 @@ void ReportUnusedSubsystemOverrides(const mb::ModelFileSpec& file, const SplitOv
     const std::string key = fmt::format("subsystems.{}.file.{}", name, overrides.front().key_path);
     if (std::find(names.begin(), names.end(), name) == names.end()) {
       const auto match = ClosestMatch(name, names);
-      diagnostics->Error(SourceLocation{internal::kSetFile, 0, 0}, key,
+      diagnostics->Error(SourceLocation{schema::internal::kSetFile, 0, 0}, key,
                          fmt::format("subsystem '{}' is not defined in {}; expected one of {}{}", name, file.file,
                                      JoinBraced(names), match ? fmt::format("; hint: did you mean '{}'?", *match) : ""));
     } else {
-      diagnostics->Error(SourceLocation{internal::kSetFile, 0, 0}, key,
+      diagnostics->Error(SourceLocation{schema::internal::kSetFile, 0, 0}, key,
                          fmt::format("subsystem '{}' is used by no instance (its file is not read), or its file is "
                                      "already read under another subsystem name; set the value there",
                                      name));
@@ -402,7 +402,7 @@ void LoadSubsystems(mb::ModelSpec* spec, std::size_t f, const std::string& base_
       const auto given = std::find_if(split.by_subsystem.begin(), split.by_subsystem.end(),
                                       [&](const auto& e) { return e.first == wanted; });
       const SplitOverrides sub_split =
-          SplitSubsystemOverrides(given == split.by_subsystem.end() ? std::vector<Override>{} : given->second);
+          SplitSubsystemOverrides(given == split.by_subsystem.end() ? std::vector<schema::Override>{} : given->second);
       if (given != split.by_subsystem.end()) delivered.push_back(wanted);
       if (!schema::ParseAndReadSchema(text, path, sub_split.own, [&sub](Archive* a) { DeclareMbsSubsystem(a, &sub); },
                                       diagnostics, &sub.sources)) {
@@ -439,7 +439,7 @@ std::string FormatResolvedMbsModel(const mb::Model& model, const mb::State& init
 }
 
 MbsSpec ParseMbsModel(const std::string& yaml_text, const std::string& virtual_path, const std::string& base_dir,
-                      const std::vector<Override>& overrides, Diagnostics* diagnostics) {
+                      const std::vector<schema::Override>& overrides, Diagnostics* diagnostics) {
   MbsSpec out;
   mb::ModelSpec& spec = out.spec;
   spec.files.front().file = virtual_path;
@@ -458,7 +458,7 @@ MbsSpec ParseMbsModel(const std::string& yaml_text, const std::string& virtual_p
   return out;
 }
 
-MbsSpec LoadMbsModel(const std::string& path, const std::vector<Override>& overrides, Diagnostics* diagnostics) {
+MbsSpec LoadMbsModel(const std::string& path, const std::vector<schema::Override>& overrides, Diagnostics* diagnostics) {
   std::string text;
   if (!ReadText(path, &text)) {
     diagnostics->Error(SourceLocation{path, 0, 0}, "", "cannot read the model file");

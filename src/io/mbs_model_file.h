@@ -1,7 +1,7 @@
 #pragma once
 /// @file The multibody model file (YAML): bodies, joints, force elements, subsystems and the
 /// simulation settings (docs/model-format.md, "Multibody model files"). Its schema is declared
-/// once (DeclareMbsModel, io/schema.h): the reader, the `--set` overrides, the resolved echo and
+/// once (DeclareMbsModel, schema/schema.h): the reader, the `--set` overrides, the resolved echo and
 /// the key reference come from it. The file is read into a multibody::ModelSpec (the subsystem
 /// files its instances use read alongside), which multibody::Model::Build compiles into the
 /// model and its assembled initial State.
@@ -20,8 +20,8 @@
 #include <vector>
 
 #include "common/diagnostics.h"
-#include "io/override.h"
-#include "io/schema.h"
+#include "schema/override.h"
+#include "schema/schema.h"
 #include "multibody/mbs_simulator.h"
 #include "multibody/mbs_system.h"
 #include "multibody/model_spec.h"
@@ -49,13 +49,13 @@ void DeclareMbsSubsystem(schema::Archive* a, multibody::ModelFileSpec* file);
 /// Reads, parses and validates the model file at `path`; subsystem files are resolved against
 /// the folder of the file that names them. `overrides` apply to the main file only.
 /// @returns the spec, meaningful only if !diagnostics->has_errors().
-MbsSpec LoadMbsModel(const std::string& path, const std::vector<Override>& overrides,
+MbsSpec LoadMbsModel(const std::string& path, const std::vector<schema::Override>& overrides,
                      Diagnostics* diagnostics);
 
 /// Same from a string: `virtual_path` names it in messages; subsystem files are resolved
 /// against `base_dir` (the current directory if empty).
 MbsSpec ParseMbsModel(const std::string& yaml_text, const std::string& virtual_path,
-                      const std::string& base_dir, const std::vector<Override>& overrides,
+                      const std::string& base_dir, const std::vector<schema::Override>& overrides,
                       Diagnostics* diagnostics);
 
 /// The compiled model as a model file (multibody::ResolvedSpec echoed with DeclareMbsModel),

@@ -3,8 +3,8 @@
 #include "io/contact_case_file.h"
 #include "io/mbs_model_file.h"
 #include "io/run_file.h"
-#include "io/schema.h"
-#include "io/yaml_util.h"
+#include "schema/schema.h"
+#include "schema/yaml_util.h"
 #include "io/track_model_file.h"
 
 namespace ferro::io {
@@ -43,8 +43,8 @@ std::vector<KeyReference> ModelFileKeyReferences() {
 
 ModelFileKind DetectModelFileKind(const std::string& yaml_text) {
   Diagnostics ignored;  // a file that does not parse is reported by the reader it goes to
-  internal::YamlNode root;
-  if (!internal::ParseYaml(yaml_text, "", &ignored, &root) || !root.is_map()) return ModelFileKind::kTrack;
+  schema::internal::YamlNode root;
+  if (!schema::internal::ParseYaml(yaml_text, "", &ignored, &root) || !root.is_map()) return ModelFileKind::kTrack;
   if (root.FindKey("bodies") >= 0 || root.FindKey("subsystems") >= 0) return ModelFileKind::kMultibody;
   if (root.FindKey("wheelset") >= 0) return ModelFileKind::kContactCase;
   if (root.FindKey("vehicle") >= 0) return ModelFileKind::kRun;

@@ -1,6 +1,6 @@
 #pragma once
 /// @file The key reference of every model file, generated from the declared schemas
-/// (io/schema.h) and committed in docs/model-format.md between markers; a test fails when the
+/// (schema/schema.h) and committed in docs/model-format.md between markers; a test fails when the
 /// committed text is stale.
 
 #include <string>

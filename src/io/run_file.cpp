@@ -9,9 +9,9 @@
 
 #include "io/contact_case_file.h"
 #include "io/mbs_model_file.h"
-#include "io/schema.h"
+#include "schema/schema.h"
 #include "multibody/state_layout.h"
-#include "io/yaml_util.h"
+#include "schema/yaml_util.h"
 
 namespace ferro::io {
 
@@ -225,7 +225,7 @@ void DeclareRunFile(schema::Archive* a, RunFileSpec* spec, const std::string* ba
 }
 
 RunFileSpec ParseRunFile(const std::string& yaml_text, const std::string& virtual_path, const std::string& base_dir,
-                         const std::vector<Override>& overrides, Diagnostics* diagnostics) {
+                         const std::vector<schema::Override>& overrides, Diagnostics* diagnostics) {
   RunFileSpec out;
   out.run.file = virtual_path;
   out.run.where = SourceLocation{virtual_path, 1, 1};
@@ -235,7 +235,7 @@ RunFileSpec ParseRunFile(const std::string& yaml_text, const std::string& virtua
   return out;
 }
 
-RunFileSpec LoadRunFile(const std::string& path, const std::vector<Override>& overrides, Diagnostics* diagnostics) {
+RunFileSpec LoadRunFile(const std::string& path, const std::vector<schema::Override>& overrides, Diagnostics* diagnostics) {
   std::ifstream in(path);
   if (!in) {
     diagnostics->Error(SourceLocation{path, 0, 0}, "", "cannot open the run file");
@@ -262,7 +262,7 @@ cosim::CoupledModel BuildCoupledModel(const RunFileSpec& spec, Diagnostics* diag
       if (b < 0) {
         std::vector<std::string> names;
         for (const auto& body : m.vehicle.bodies) names.push_back(body.name);
-        const auto close = internal::ClosestMatch(wanted[i], names);
+        const auto close = schema::internal::ClosestMatch(wanted[i], names);
         const std::string key = fmt::format("vehicle.{}[{}]", list, i);
         diagnostics->Error(spec.sources.Where(key, run.vehicle.where), key,
                            fmt::format("expected a body of {}, got '{}'{}", run.vehicle.model_file, wanted[i],

@@ -36,7 +36,7 @@
 
 #include "common/diagnostics.h"
 #include "cosim/cosimulation.h"
-#include "io/schema.h"
+#include "schema/schema.h"
 #include "io/track_model_file.h"
 
 namespace ferro::io {
@@ -52,17 +52,17 @@ struct RunFileSpec {
   schema::SourceMap sources{};
   /// `--set vehicle.model.<key>=…`, `--set contact.<key>=…`, `--set track.model.<key>=…`: handed
   /// on to the file that key names.
-  std::vector<Override> vehicle_overrides{}, contact_overrides{}, track_overrides{};
+  std::vector<schema::Override> vehicle_overrides{}, contact_overrides{}, track_overrides{};
 };
 
-/// The run file's schema: every key, its type, unit, range, default and meaning (io/schema.h).
+/// The run file's schema: every key, its type, unit, range, default and meaning (schema/schema.h).
 /// Files named in it are resolved against `*base_dir`.
 void DeclareRunFile(schema::Archive* a, RunFileSpec* spec, const std::string* base_dir);
 
 /// Reads and validates the run file (not the files it names).
-RunFileSpec LoadRunFile(const std::string& path, const std::vector<Override>& overrides, Diagnostics* diagnostics);
+RunFileSpec LoadRunFile(const std::string& path, const std::vector<schema::Override>& overrides, Diagnostics* diagnostics);
 RunFileSpec ParseRunFile(const std::string& yaml_text, const std::string& virtual_path, const std::string& base_dir,
-                         const std::vector<Override>& overrides, Diagnostics* diagnostics);
+                         const std::vector<schema::Override>& overrides, Diagnostics* diagnostics);
 
 /// Loads the files the run names (vehicle, contact case, track) and builds the coupled model:
 /// the FE track (whole, and the window when the extent is window and flexible runs are asked

@@ -10,15 +10,15 @@
 
 #include "common/error.h"
 #include "io/irregularity_file.h"
-#include "io/yaml_util.h"
+#include "schema/yaml_util.h"
 #include "track/alignment.h"
 #include "track/irregularities.h"
 
 namespace ferro::io {
 namespace {
 
-using internal::FormatDouble;
-using internal::JoinKeyPath;
+using schema::internal::FormatDouble;
+using schema::internal::JoinKeyPath;
 using schema::Archive;
 using schema::ListField;
 using schema::NumberField;
@@ -65,8 +65,8 @@ int ErrorCount(const Diagnostics* d) { return d != nullptr ? d->error_count() : 
 bool ParseRatio(const std::string& text, double* tan) {
   const std::size_t colon = text.find(':');
   if (colon == std::string::npos) return false;
-  const auto a = internal::ParseFiniteDouble(text.substr(0, colon));
-  const auto b = internal::ParseFiniteDouble(text.substr(colon + 1));
+  const auto a = schema::internal::ParseFiniteDouble(text.substr(0, colon));
+  const auto b = schema::internal::ParseFiniteDouble(text.substr(colon + 1));
   if (!a || !b || !(*b > 0.0) || !(*a / *b >= 0.0 && *a / *b < 1.0)) return false;
   *tan = *a / *b;
   return true;
@@ -207,7 +207,7 @@ void DeclareSix(Archive* a, Vec6* v, Supported supported, bool stiffness) {
     const std::string forms = "{traction, rotational, torsional} or {x, y, z, rx, ry, rz}";
     if (!triple_given.empty() && !six_given.empty()) {
       triple_given.insert(triple_given.end(), six_given.begin(), six_given.end());
-      return fmt::format("mixes the two forms; expected either {}, got {}", forms, internal::JoinBraced(triple_given));
+      return fmt::format("mixes the two forms; expected either {}, got {}", forms, schema::internal::JoinBraced(triple_given));
     }
     if (triple_given.empty() && six_given.empty()) return fmt::format("expected either {}, got none of them", forms);
     const bool is_triple = !triple_given.empty();
@@ -1045,8 +1045,8 @@ void CrossCheck(const TrackFileSpec& file, std::size_t first_item, Diagnostics* 
     std::vector<std::string> names;
     for (const auto& entry : entries) names.push_back(entry.first);
     std::string message = fmt::format("{} '{}' is not defined; expected one of the {} {}, got '{}'", kind, name, table,
-                                      internal::JoinBraced(names), name);
-    if (const auto match = internal::ClosestMatch(name, names)) message += fmt::format("; hint: did you mean '{}'?", *match);
+                                      schema::internal::JoinBraced(names), name);
+    if (const auto match = schema::internal::ClosestMatch(name, names)) message += fmt::format("; hint: did you mean '{}'?", *match);
     d->Error(at(path), path, message);
   };
   double types_length = 0.0;
@@ -1202,7 +1202,7 @@ TrackFileSpec::RailTable TableOf(const RailGeometrySpec& rail) {
 }  // namespace
 
 track::TrackSpec ParseTrackModel(const std::string& yaml_text, const std::string& virtual_path,
-                                 const std::string& base_dir, const std::vector<Override>& overrides,
+                                 const std::string& base_dir, const std::vector<schema::Override>& overrides,
                                  Diagnostics* diagnostics) {
   FERRO_THROW_UNLESS(diagnostics != nullptr, "ParseTrackModel: diagnostics must not be null");
   TrackFileSpec file;
@@ -1227,7 +1227,7 @@ track::TrackSpec ParseTrackModel(const std::string& yaml_text, const std::string
   return spec;
 }
 
-track::TrackSpec LoadTrackModel(const std::string& path, const std::vector<Override>& overrides,
+track::TrackSpec LoadTrackModel(const std::string& path, const std::vector<schema::Override>& overrides,
                                 Diagnostics* diagnostics) {
   FERRO_THROW_UNLESS(diagnostics != nullptr, "LoadTrackModel: diagnostics must not be null");
   std::error_code ec;

@@ -1,6 +1,6 @@
 #pragma once
 /// @file The flexible-track model file (YAML, long tables in CSV): one declared schema
-/// (DeclareTrackModel, io/schema.h) from which the reader, the `--set` overrides, the resolved
+/// (DeclareTrackModel, schema/schema.h) from which the reader, the `--set` overrides, the resolved
 /// echo and the key reference of docs/model-format.md all come. The spec it fills is
 /// track::TrackSpec (src/track/track_spec.h).
 ///
@@ -15,8 +15,8 @@
 #include <vector>
 
 #include "common/diagnostics.h"
-#include "io/override.h"
-#include "io/schema.h"
+#include "schema/override.h"
+#include "schema/schema.h"
 #include "track/track_spec.h"
 
 namespace ferro::io {
@@ -50,7 +50,7 @@ struct TrackFileSpec {
 };
 
 /// The track model file's schema: every key, its type, unit, range, default and meaning
-/// (io/schema.h). Files it names are resolved against `*base_dir`; problems found while the
+/// (schema/schema.h). Files it names are resolved against `*base_dir`; problems found while the
 /// geometry is generated or the measured records are read go to `diagnostics` (null when the
 /// archive does not read).
 void DeclareTrackModel(schema::Archive* a, TrackFileSpec* file, const std::string* base_dir,
@@ -59,14 +59,14 @@ void DeclareTrackModel(schema::Archive* a, TrackFileSpec* file, const std::strin
 /// Reads, parses and validates the model file at `path`; relative CSV paths are resolved
 /// against the file's folder. Every problem is reported to `diagnostics`.
 /// @returns the spec, meaningful only if !diagnostics->has_errors().
-track::TrackSpec LoadTrackModel(const std::string& path, const std::vector<Override>& overrides,
+track::TrackSpec LoadTrackModel(const std::string& path, const std::vector<schema::Override>& overrides,
                                 Diagnostics* diagnostics);
 
 /// Same as LoadTrackModel, from a string: `virtual_path` names the text in messages and
 /// relative CSV paths are resolved against `base_dir` (the current directory if empty).
 track::TrackSpec ParseTrackModel(const std::string& yaml_text, const std::string& virtual_path,
                                  const std::string& base_dir,
-                                 const std::vector<Override>& overrides,
+                                 const std::vector<schema::Override>& overrides,
                                  Diagnostics* diagnostics);
 
 /// The fully resolved model, defaults included, as YAML text (for `ferro check` and the echo at

@@ -24,7 +24,7 @@
 #include <nlohmann/json.hpp>
 
 #include "../common/run_ferro.h"
-#include "io/csv_table.h"
+#include "schema/csv_table.h"
 #include "io/mbs_model_file.h"
 
 namespace {
@@ -70,8 +70,8 @@ TEST(CurvingBalance, RailForcesCarryTheWeightAndTheCentrifugalForceOnTheArc) {
       " --set run.speed_kmh=100 --set run.duration=9 --set run.start_s=190 --set run.skip_time=1");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   ferro::Diagnostics d;
-  ferro::io::CsvTable wheels;
-  ASSERT_TRUE(ferro::io::ReadCsvTable((dir / "out" / "rigid" / "wheels.csv").string(), {}, "wheels.csv", {}, &d,
+  ferro::schema::CsvTable wheels;
+  ASSERT_TRUE(ferro::schema::ReadCsvTable((dir / "out" / "rigid" / "wheels.csv").string(), {}, "wheels.csv", {}, &d,
                                       &wheels))
       << d.Format();
   std::vector<int> y_cols, q_cols;
@@ -104,8 +104,8 @@ TEST(CurvingBalance, RailForcesCarryTheWeightAndTheCentrifugalForceOnTheArc) {
   sum_q /= n;
   // The car runs freely (no traction): its curving resistance slows it by 0.15 % on the arc,
   // and the balance holds for the speed it has there (from the arc length s of wheelsets.csv).
-  ferro::io::CsvTable stations;
-  ASSERT_TRUE(ferro::io::ReadCsvTable((dir / "out" / "rigid" / "wheelsets.csv").string(), {}, "wheelsets.csv", {}, &d,
+  ferro::schema::CsvTable stations;
+  ASSERT_TRUE(ferro::schema::ReadCsvTable((dir / "out" / "rigid" / "wheelsets.csv").string(), {}, "wheelsets.csv", {}, &d,
                                       &stations))
       << d.Format();
   ASSERT_EQ(stations.columns[1], "s");

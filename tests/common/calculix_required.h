@@ -7,11 +7,11 @@
 
 #include <gtest/gtest.h>
 
-#include "io/calculix_deck.h"
+#include "calculix/calculix_deck.h"
 
 #define FERRO_REQUIRE_CALCULIX()                                                        \
   do {                                                                                  \
-    if (!::ferro::io::IsCalculixAvailable()) {                                          \
+    if (!::ferro::calculix::IsCalculixAvailable()) {                                          \
       const char* ci = std::getenv("CI");                                               \
       if (ci != nullptr && std::string(ci) == "true") {                                 \
         FAIL() << "ccx (CalculiX) is not installed; scripts/setup.sh installs it";      \

@@ -309,7 +309,7 @@ TEST(ProfileReader, CsvHeaderGivesTheUnit) {
 
 TEST(ProfileReader, AByteOrderMarkIsSkippedInEveryFormat) {
   // Spreadsheets and some exporters start UTF-8 files with EF BB BF: read as without it, as the
-  // CSV tables of io/csv_table.h are.
+  // CSV tables of schema/csv_table.h are.
   const std::string bom = "\xEF\xBB\xBF";
   ProfileReadOptions o;
   for (const auto& [name, text] : std::vector<std::pair<std::string, std::string>>{

@@ -69,7 +69,7 @@ std::string Replace(std::string text, const std::string& from, const std::string
 }
 
 /* Parses `text` and returns every message (empty if none). */
-std::string Errors(const std::string& text, const std::vector<Override>& overrides = {}) {
+std::string Errors(const std::string& text, const std::vector<schema::Override>& overrides = {}) {
   Diagnostics d;
   ParseMbsModel(text, "model.yaml", "", overrides, &d);
   return d.Format();

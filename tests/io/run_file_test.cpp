@@ -15,7 +15,7 @@ namespace {
 const std::string kExamples = std::string(FERRO_SOURCE_DIR) + "/examples";
 
 /* A run file beside the Manchester vehicle's files, so that its relative file names resolve. */
-RunFileSpec Parse(const std::string& yaml, Diagnostics* d, const std::vector<Override>& overrides = {}) {
+RunFileSpec Parse(const std::string& yaml, Diagnostics* d, const std::vector<schema::Override>& overrides = {}) {
   return ParseRunFile(yaml, "test-run.yaml", kExamples + "/manchester-vehicle1", overrides, d);
 }
 

@@ -51,7 +51,7 @@ struct Parsed {
   Diagnostics diagnostics;
 };
 
-Parsed Parse(const std::string& yaml, const std::vector<Override>& overrides = {}) {
+Parsed Parse(const std::string& yaml, const std::vector<schema::Override>& overrides = {}) {
   Parsed p;
   p.spec = ParseTrackModel(yaml, "test.yaml", ".", overrides, &p.diagnostics);
   return p;

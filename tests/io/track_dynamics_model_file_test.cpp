@@ -40,19 +40,19 @@ std::string Model() { return std::string(kStatic) + kDynamic; }
 
 using testing::Edit;
 
-std::vector<std::string> Errors(const std::string& yaml, const std::vector<Override>& overrides = {}) {
+std::vector<std::string> Errors(const std::string& yaml, const std::vector<schema::Override>& overrides = {}) {
   Diagnostics d;
   ParseTrackModel(yaml, "test.yaml", ".", overrides, &d);
   return testing::Errors(d);
 }
 
-std::vector<std::string> Warnings(const std::string& yaml, const std::vector<Override>& overrides = {}) {
+std::vector<std::string> Warnings(const std::string& yaml, const std::vector<schema::Override>& overrides = {}) {
   Diagnostics d;
   ParseTrackModel(yaml, "test.yaml", ".", overrides, &d);
   return testing::Warnings(d);
 }
 
-void ExpectOnlyError(const std::string& yaml, const std::string& expected, const std::vector<Override>& o = {}) {
+void ExpectOnlyError(const std::string& yaml, const std::string& expected, const std::vector<schema::Override>& o = {}) {
   const auto errors = Errors(yaml, o);
   ASSERT_EQ(errors.size(), 1u) << (errors.empty() ? std::string("no error") : errors[0] + "\n" + errors.back());
   EXPECT_EQ(errors[0], expected);
@@ -166,7 +166,7 @@ TEST(TrackDynamicsModelFile, ResolvedEchoRoundTrips) {
 TEST(TrackDynamicsModelFile, SetSchemeWarnsAboutTheLeftoverNewmarkKeys) {
   // Switching the scheme from the command line while the file sets beta and gamma: no error (the
   // user cannot remove keys with --set), but both are reported as ignored, at their line.
-  const std::vector<Override> o{{"dynamic_analysis.integrator.scheme", "generalized_alpha"}};
+  const std::vector<schema::Override> o{{"dynamic_analysis.integrator.scheme", "generalized_alpha"}};
   EXPECT_TRUE(Errors(Model(), o).empty());
   const auto warnings = Warnings(Model(), o);
   ASSERT_EQ(warnings.size(), 2u);

@@ -35,7 +35,7 @@ struct Parsed {
   Diagnostics diagnostics;
 };
 
-Parsed Parse(const std::string& yaml, const std::vector<Override>& overrides = {},
+Parsed Parse(const std::string& yaml, const std::vector<schema::Override>& overrides = {},
              const std::string& base_dir = ".") {
   Parsed p;
   p.spec = ParseTrackModel(yaml, "test.yaml", base_dir, overrides, &p.diagnostics);
@@ -44,7 +44,7 @@ Parsed Parse(const std::string& yaml, const std::vector<Override>& overrides = {
 
 /* Asserts that parsing gives exactly one error, with this text (which starts with file:line). */
 void ExpectOnlyError(const std::string& yaml, const std::string& expected,
-                     const std::vector<Override>& overrides = {}, const std::string& base_dir = ".") {
+                     const std::vector<schema::Override>& overrides = {}, const std::string& base_dir = ".") {
   const Parsed p = Parse(yaml, overrides, base_dir);
   const std::vector<std::string> errors = Errors(p.diagnostics);
   ASSERT_EQ(errors.size(), 1u) << p.diagnostics.Format();
@@ -300,7 +300,7 @@ TEST(TrackModelExample, EveryElementCitesItsLine) {
 }
 
 /* Every shipped track model: its resolved echo reads back (from another folder) as the same spec,
-   whose echo is the same text. Guards the echo written by the schema (io/schema.h) against a
+   whose echo is the same text. Guards the echo written by the schema (schema/schema.h) against a
    layout that reads back differently, e.g. a default the echo leaves out or a unit converted twice. */
 TEST(TrackModelExample, EveryShippedTrackModelEchoesAndReadsBackTheSame) {
   int compared = 0;
@@ -551,11 +551,11 @@ TEST(TrackModelOverrides, CreateOptionalKeysAndAppendAListItem) {
 
 TEST(TrackModelOverrides, ParseOverrideArgumentSplitsAtTheFirstEquals) {
   Diagnostics d;
-  Override o;
-  ASSERT_TRUE(ParseOverrideArgument("description=a=b", &o, &d));
+  schema::Override o;
+  ASSERT_TRUE(schema::ParseOverrideArgument("description=a=b", &o, &d));
   EXPECT_EQ(o.key_path, "description");
   EXPECT_EQ(o.value, "a=b");
-  EXPECT_FALSE(ParseOverrideArgument("rail_types.UIC60.E", &o, &d));
+  EXPECT_FALSE(schema::ParseOverrideArgument("rail_types.UIC60.E", &o, &d));
   ASSERT_EQ(Errors(d).size(), 1u);
   EXPECT_EQ(Errors(d)[0],
             "<--set>: error: invalid override; expected key.path=value, e.g. "

@@ -24,7 +24,7 @@
 #include "../common/calculix_required.h"
 
 #include "../track/paper_validation_spec.h"
-#include "io/calculix_deck.h"
+#include "calculix/calculix_deck.h"
 #include "track/alignment.h"
 #include "track/static_analysis.h"
 #include "track/track_model.h"
@@ -96,11 +96,11 @@ Agreement SolveBothAndCompare(const track::TrackSpec& spec, const std::string& n
   const fs::path dir = fs::path(FERRO_BINARY_DIR) / "calculix" / "curved_track" / name;
   fs::create_directories(dir);
   const std::string deck = (dir / (name + ".inp")).string();
-  WriteCalculixDeck(model->mesh(), f_points, g, deck);
+  calculix::WriteCalculixDeck(model->mesh(), f_points, g, deck);
   VecX u;
   std::string message;
-  CalculixRunReport report;
-  const bool ok = RunCalculix(deck, &u, &message, {}, &report);
+  calculix::CalculixRunReport report;
+  const bool ok = calculix::RunCalculix(deck, &u, &message, {}, &report);
   EXPECT_TRUE(ok) << message;
   if (!ok) return {};
   Agreement a;

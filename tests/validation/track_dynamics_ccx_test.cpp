@@ -1,5 +1,5 @@
 /// @file CalculiX (ccx 2.20) direct integration of Ferro's track, compared channel by channel
-/// (docs/sections/validation_track_dynamics_ccx.md; writer: io/calculix_dynamic_deck.h).
+/// (docs/sections/validation_track_dynamics_ccx.md; writer: calculix/calculix_dynamic_deck.h).
 ///
 /// 1. The U1 trap (kept as evidence): the U1 beams of the static cross-check cannot be used in a
 ///    ccx *FREQUENCY or *DYNAMIC step. *FREQUENCY stops in e_c3d_u1 ("no dynamic or buckling
@@ -31,7 +31,7 @@
 #include "../common/tolerance.h"
 #include "../track/paper_validation_spec.h"
 #include "fem/assembly.h"
-#include "io/calculix_dynamic_deck.h"
+#include "calculix/calculix_dynamic_deck.h"
 #include "track/moving_loads.h"
 #include "track/track_dynamics.h"
 #include "track/track_model.h"
@@ -109,7 +109,7 @@ TEST(CalculixTrackDynamics, DeformationModesRebuildFerrosStiffness) {
   const ferro::track::TrackModel model = PaperTrack(30.0);
   const SparseMat& K = model.system().K;
   Eigen::MatrixXd dense = Eigen::MatrixXd(K);
-  for (const ferro::io::CalculixMode& m : ferro::io::CalcCalculixModes(model.mesh()))
+  for (const ferro::calculix::CalculixMode& m : ferro::calculix::CalcCalculixModes(model.mesh()))
     for (const auto& [i, ci] : m.terms)
       for (const auto& [j, cj] : m.terms) dense(i, j) -= m.k * ci * cj;
   const double scale = Eigen::MatrixXd(K).cwiseAbs().maxCoeff();
@@ -118,7 +118,7 @@ TEST(CalculixTrackDynamics, DeformationModesRebuildFerrosStiffness) {
 
 /* Runs Ferro's Newmark (average acceleration, no damping, at rest, f_const = 0) with the given
    loads; returns the (ux..θz) of the print nodes after each step. */
-std::vector<VecX> RunFerro(const SparseMat& M, const SparseMat& K, const ferro::io::CalculixDynamicCase& c,
+std::vector<VecX> RunFerro(const SparseMat& M, const SparseMat& K, const ferro::calculix::CalculixDynamicCase& c,
                            double* seconds) {
   ferro::track::IntegratorSpec spec;
   spec.time_step = c.dt;
@@ -171,7 +171,7 @@ TEST(CalculixTrackDynamics, TorsionalOscillatorFrequencyIsSqrtKOverJ) {
   const double k = 2.0 * s.G * s.J / 1.0;
   const double omega = std::sqrt(k / J);
   const double h = 2.0 * M_PI / omega / 40.0;  // 40 steps per period
-  ferro::io::CalculixDynamicCase c;
+  ferro::calculix::CalculixDynamicCase c;
   c.dt = h;
   c.num_steps = 200;
   c.print_nodes = {0, 1};
@@ -184,10 +184,10 @@ TEST(CalculixTrackDynamics, TorsionalOscillatorFrequencyIsSqrtKOverJ) {
     c.loads.push_back(f);
   }
   const std::string deck = (WorkDir() / "torsion.inp").string();
-  ferro::io::WriteCalculixDynamicDeck(mesh, c, deck);
-  ferro::io::CalculixDynamicResult res;
+  ferro::calculix::WriteCalculixDynamicDeck(mesh, c, deck);
+  ferro::calculix::CalculixDynamicResult res;
   std::string msg;
-  ASSERT_TRUE(ferro::io::RunCalculixDynamic(deck, c, &res, &msg)) << msg;
+  ASSERT_TRUE(ferro::calculix::RunCalculixDynamic(deck, c, &res, &msg)) << msg;
   // Closed form of the discrete system: the scalar average-acceleration recurrence.
   double u = 0, v = 0, a = 0, peak = 0, max_err = 0;
   for (int i = 1; i <= c.num_steps; ++i) {
@@ -212,7 +212,7 @@ TEST(CalculixTrackDynamics, PaperTrackMovingWheelPairMatchesFerroChannelByChanne
   ferro::track::DynamicAnalysisSpec dyn;
   ferro::track::testing::AddMovingWheelPair(&dyn, s0);
   const ferro::track::MovingLoadSet loads(model, dyn.moving_loads, speed);
-  ferro::io::CalculixDynamicCase c;
+  ferro::calculix::CalculixDynamicCase c;
   c.dt = 1e-4;
   c.num_steps = 500;  // 0.05 s, 1.25 m of travel
   const double t_ramp = 2e-3;
@@ -241,10 +241,10 @@ TEST(CalculixTrackDynamics, PaperTrackMovingWheelPairMatchesFerroChannelByChanne
     names.push_back("sleeper seat_left s=" + std::to_string(sl.s));
   }
   const std::string deck = (WorkDir() / "paper_track_30m.inp").string();
-  ferro::io::WriteCalculixDynamicDeck(model.mesh(), c, deck);
-  ferro::io::CalculixDynamicResult ccx;
+  ferro::calculix::WriteCalculixDynamicDeck(model.mesh(), c, deck);
+  ferro::calculix::CalculixDynamicResult ccx;
   std::string msg;
-  ASSERT_TRUE(ferro::io::RunCalculixDynamic(deck, c, &ccx, &msg)) << msg;
+  ASSERT_TRUE(ferro::calculix::RunCalculixDynamic(deck, c, &ccx, &msg)) << msg;
   double ferro_seconds = 0;
   const std::vector<VecX> ferro = RunFerro(model.system().M, model.system().K, c, &ferro_seconds);
   std::printf("nodes %d, steps %d: ccx %.2f s, Ferro %.3f s (factorisation included)\n", model.mesh().num_nodes(),
