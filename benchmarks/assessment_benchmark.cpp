@@ -28,7 +28,7 @@ using namespace ferro::assessment;
 
 constexpr double kFs = 1000.0;
 constexpr Eigen::Index kSamples = 18001;  // 18 s at 1 kHz, as carbody.csv and wheels.csv
-constexpr double kSpeed = 25.0;          // m/s (90 km/h)
+constexpr double kSpeed = 25.0;           // m/s (90 km/h)
 
 /* A deterministic broadband-ish signal: a sum of sines with incommensurate frequencies. */
 VecX Signal(double amplitude, double offset, double seed) {

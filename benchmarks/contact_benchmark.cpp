@@ -109,7 +109,7 @@ BENCHMARK(BM_Sweep1000Positions)->Unit(benchmark::kMillisecond);
    (±10 mm in 0.05 mm, 401 rigid seats) and tan γe at 1 … 7.5 mm in 0.1 mm by all three methods,
    as `ferro conicity` does (without writing files). Target: all nine under 5 s. */
 void BM_En15302NineConicityCases(benchmark::State& state) {
-  const char* cases[] = {"a_a_a_920_920", "b_b_a", "h_h_a", "i_i_a", "a_a_a_920_918",
+  const char* cases[] = {"a_a_a_920_920", "b_b_a",         "h_h_a",         "i_i_a", "a_a_a_920_918",
                          "b_b_a_920_918", "h_h_a_920_918", "i_i_a_920_918", "a_b_a"};
   for (auto _ : state) {
     for (const char* name : cases) {
@@ -150,6 +150,10 @@ void BM_ProfileValidateAndBuild(benchmark::State& state) {
   }
   state.SetComplexityN(static_cast<int64_t>(n));
 }
-BENCHMARK(BM_ProfileValidateAndBuild)->RangeMultiplier(4)->Range(1 << 10, 1 << 16)->Complexity()->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ProfileValidateAndBuild)
+    ->RangeMultiplier(4)
+    ->Range(1 << 10, 1 << 16)
+    ->Complexity()
+    ->Unit(benchmark::kMillisecond);
 
 BENCHMARK_MAIN();

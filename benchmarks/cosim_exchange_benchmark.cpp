@@ -37,8 +37,8 @@ void Evaluate(int tag, const double* request, int n_request, double* response, i
 }
 
 std::string ChannelPath(const char* name) {
-  return std::string(::access("/dev/shm", W_OK) == 0 ? "/dev/shm" : "/tmp") +
-         "/ferro_exchange_bench_" + std::to_string(::getpid()) + "_" + name;
+  return std::string(::access("/dev/shm", W_OK) == 0 ? "/dev/shm" : "/tmp") + "/ferro_exchange_bench_" +
+         std::to_string(::getpid()) + "_" + name;
 }
 
 MappedChannelOptions Options(int variant) {
@@ -46,8 +46,14 @@ MappedChannelOptions Options(int variant) {
   o.timeout = 60.0;
   switch (variant) {
     case 0: o.sync = ChannelSync::kBlock; break;
-    case 1: o.sync = ChannelSync::kSpinThenBlock; o.spin_time = 50e-6; break;
-    default: o.sync = ChannelSync::kSpinThenBlock; o.spin_time = 1e-3; break;
+    case 1:
+      o.sync = ChannelSync::kSpinThenBlock;
+      o.spin_time = 50e-6;
+      break;
+    default:
+      o.sync = ChannelSync::kSpinThenBlock;
+      o.spin_time = 1e-3;
+      break;
   }
   return o;
 }
@@ -139,10 +145,7 @@ void BM_MappedRoundTrip(benchmark::State& state) {
     state.counters["p90_us"] = pct(0.9);
   }
 }
-BENCHMARK(BM_MappedRoundTrip)
-    ->ArgsProduct({{0, 1, 2}, {0, 300}, {0, 1}})
-    ->UseManualTime()
-    ->MinTime(1.0);
+BENCHMARK(BM_MappedRoundTrip)->ArgsProduct({{0, 1, 2}, {0, 300}, {0, 1}})->UseManualTime()->MinTime(1.0);
 
 /* The in-process deployment: the same evaluation behind a plain call, with the same copies of
    the request and response a transport would make (the lower bound of any exchange). */

@@ -18,8 +18,8 @@ namespace {
 const ferro::track::TrackModel& ValidationModel() {
   static const ferro::track::TrackModel model = [] {
     ferro::Diagnostics diagnostics;
-    auto spec = ferro::io::LoadTrackModel(std::string(FERRO_EXAMPLES_DIR) + "/track-validation/track.yaml", {},
-                                          &diagnostics);
+    auto spec =
+        ferro::io::LoadTrackModel(std::string(FERRO_EXAMPLES_DIR) + "/track-validation/track.yaml", {}, &diagnostics);
     diagnostics.ThrowIfErrors();
     return *ferro::track::TrackModel::Build(spec, &diagnostics);
   }();
@@ -74,8 +74,8 @@ BENCHMARK(BM_InitialiseStaticStateAndFactorise)->Unit(benchmark::kMillisecond);
 void BM_StepTravellingWindow60m(benchmark::State& state) {
   static const ferro::track::TrackModel window = [] {
     ferro::Diagnostics diagnostics;
-    auto spec = ferro::io::LoadTrackModel(std::string(FERRO_EXAMPLES_DIR) + "/track-validation/track.yaml", {},
-                                          &diagnostics);
+    auto spec =
+        ferro::io::LoadTrackModel(std::string(FERRO_EXAMPLES_DIR) + "/track-validation/track.yaml", {}, &diagnostics);
     diagnostics.ThrowIfErrors();
     spec.geometry = ferro::track::MakeStraightTrackGeometry(60.0, 1.5, 0.0, 10.0);
     spec.track_types[0].length = 60.0;

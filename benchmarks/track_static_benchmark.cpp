@@ -17,8 +17,8 @@ namespace {
 const ferro::track::TrackSpec& ValidationSpec() {
   static const ferro::track::TrackSpec spec = [] {
     ferro::Diagnostics diagnostics;
-    auto s = ferro::io::LoadTrackModel(std::string(FERRO_EXAMPLES_DIR) + "/track-validation/track.yaml", {},
-                                       &diagnostics);
+    auto s =
+        ferro::io::LoadTrackModel(std::string(FERRO_EXAMPLES_DIR) + "/track-validation/track.yaml", {}, &diagnostics);
     diagnostics.ThrowIfErrors();
     return s;
   }();

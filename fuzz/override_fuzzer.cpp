@@ -44,7 +44,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   for (std::string line; std::getline(lines, line);) arguments.push_back(line);
 
   ferro::fuzz::ReadExpectingOnlyInputErrors([&](ferro::Diagnostics* diagnostics) {
-    const std::vector<ferro::schema::Override> overrides = ferro::schema::ParseOverrideArguments(arguments, diagnostics);
+    const std::vector<ferro::schema::Override> overrides =
+        ferro::schema::ParseOverrideArguments(arguments, diagnostics);
     switch (data[0] & 3) {
       case 0: ferro::io::ParseRunFile(kRun.text, "run.yaml", kRun.dir, overrides, diagnostics); break;
       case 1: ferro::io::ParseTrackModel(kTrack.text, "track.yaml", kTrack.dir, overrides, diagnostics); break;

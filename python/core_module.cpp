@@ -71,7 +71,8 @@ py::list DiagnosticList(const std::vector<Diagnostic>& items) {
 
 py::object ErrorsModule() { return py::module_::import("ferro.errors"); }
 
-analyses::ModelSource Source(const std::string& path, const std::optional<std::string>& text, const std::string& base_dir) {
+analyses::ModelSource Source(const std::string& path, const std::optional<std::string>& text,
+                             const std::string& base_dir) {
   return {path, text, base_dir};
 }
 
@@ -280,7 +281,7 @@ PYBIND11_MODULE(_core, m) {
           // Building the coupled model (FE track assembly) takes a while: let other threads run.
           py::gil_scoped_release release;
           return analyses::LoadRunAndModel(Source(path, text, base_dir), parsed, ParseTrackChoice(track),
-                                     ParseDeploymentChoice(deployment), d);
+                                           ParseDeploymentChoice(deployment), d);
         });
       },
       py::arg("path"), py::arg("text"), py::arg("base_dir"), py::arg("overrides"), py::arg("track"),
@@ -322,8 +323,8 @@ PYBIND11_MODULE(_core, m) {
         analyses::TrackDynamicRun r;
         {
           py::gil_scoped_release release;
-          r = analyses::RunTrackDynamic(model.path, *model.value, out_dir,
-                                  nullptr, [&](long i, long n, double) { return p.Report(i, n, i == n); });
+          r = analyses::RunTrackDynamic(model.path, *model.value, out_dir, nullptr,
+                                        [&](long i, long n, double) { return p.Report(i, n, i == n); });
         }
         p.RethrowIfStopped();
         return r.summary_json;
@@ -377,11 +378,12 @@ PYBIND11_MODULE(_core, m) {
         std::vector<std::tuple<std::string, bool, std::string>> runs;
         {
           py::gil_scoped_release release;
-          analyses::RunOnEveryTrack(*model.value, out_dir, false, {executable}, &observer,
-                              [&](const std::string& label, const cosim::RunOutcome& outcome, const std::string& summary) {
-                                runs.emplace_back(label, outcome.completed, summary);
-                              },
-                              force, resume);
+          analyses::RunOnEveryTrack(
+              *model.value, out_dir, false, {executable}, &observer,
+              [&](const std::string& label, const cosim::RunOutcome& outcome, const std::string& summary) {
+                runs.emplace_back(label, outcome.completed, summary);
+              },
+              force, resume);
         }
         p.RethrowIfStopped();
         return runs;
@@ -430,7 +432,7 @@ PYBIND11_MODULE(_core, m) {
           py::gil_scoped_release release;
           // Without a progress callback the runs of a speed go two at a time, as on the command line.
           diagrams = analyses::RunStabilityDiagrams(*model.value, out_dir, {executable},
-                                              progress.is_none() ? nullptr : &observer, nullptr);
+                                                    progress.is_none() ? nullptr : &observer, nullptr);
         }
         p.RethrowIfStopped();
         const auto kmh = [](double v) { return std::isnan(v) ? py::none() : py::cast(3.6 * v); };

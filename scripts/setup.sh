@@ -21,6 +21,7 @@ PACKAGES=(
   clang                    # the sanitizer + fuzzing build (scripts/run-sanitizers, scripts/fuzz)
   libclang-rt-14-dev       # clang's ASan/UBSan/libFuzzer runtimes: only recommended by clang, so
                            # --no-install-recommends leaves them out and -fsanitize=fuzzer cannot link
+  clang-format             # the layout check of every C++ source (scripts/check-format, a CTest)
   llvm-14                  # llvm-symbolizer: file:line in sanitizer and fuzzer reports
   python3-numpy python3-matplotlib python3-yaml   # plots and scripts (for /usr/bin/python3)
   python3-dev pybind11-dev # the Python module ferro (python/)

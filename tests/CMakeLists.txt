@@ -31,3 +31,7 @@ ferro_add_test_dir(assessment "ferro::assessment" "unit;validation")
 ferro_add_test_dir(validation "ferro::analyses;ferro::calculix" validation)
 ferro_add_test_dir(cli "ferro::analyses" regression)
 
+
+# Every C++ source laid out as .clang-format says (scripts/setup.sh installs clang-format).
+add_test(NAME SourceLayout.EveryCppFileIsClangFormatted COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-format)
+set_tests_properties(SourceLayout.EveryCppFileIsClangFormatted PROPERTIES LABELS unit)

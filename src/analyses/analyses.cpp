@@ -102,7 +102,7 @@ TrackStaticRun RunTrackStatic(const LoadedTrack& loaded, const std::string& out_
   results::WriteNodesCsv(model, r.solution.u, (out / "nodes.csv").string());
   results::WriteTrackVtk(model, r.solution.u, 0.0, (out / "track_undeformed.vtk").string());
   results::WriteTrackVtk(model, r.solution.u, loaded.spec.constants.deformation_scale_factor,
-                (out / "track_deformed.vtk").string());
+                         (out / "track_deformed.vtk").string());
   return r;
 }
 
@@ -196,7 +196,7 @@ TrackDynamicRun RunTrackDynamic(const std::string& path, const LoadedTrack& load
 }
 
 std::unique_ptr<io::MbsSpec> LoadMbsFile(const ModelSource& source, const std::vector<schema::Override>& overrides,
-                                     Diagnostics* diagnostics) {
+                                         Diagnostics* diagnostics) {
   auto spec = std::make_unique<io::MbsSpec>(
       source.text ? io::ParseMbsModel(*source.text, source.path, source.base_dir, overrides, diagnostics)
                   : io::LoadMbsModel(source.path, overrides, diagnostics));
@@ -317,7 +317,7 @@ cosim::RunOutcome RunMapped(const LoadedRun& run, const cosim::RunParameters& pa
     const std::string text_path = (fs::path(dir) / "track-server-run.yaml").string();
     std::ofstream(text_path, std::ios::binary) << *run.source.text;
     args = {"track-server", text_path, "--base-dir", run.source.base_dir.empty() ? "." : run.source.base_dir,
-            "--exchange", exchange};
+            "--exchange",   exchange};
   }
   for (const schema::Override& o : run.overrides) {
     args.push_back("--set");
@@ -385,16 +385,18 @@ cosim::RunOutcome RunOnTrack(const LoadedRun& run, const cosim::RunParameters& p
                              cosim::TrackFlexibility track, const std::string& dir, bool progress,
                              const TrackProgram& program, cosim::RunObserver* also, std::string* summary_json,
                              bool* stopped, TrackRunCheckpoints checkpoints) {
-  const bool mapped = track == cosim::TrackFlexibility::kFlexible && run.model.run.deployment == cosim::Deployment::kMapped;
+  const bool mapped =
+      track == cosim::TrackFlexibility::kFlexible && run.model.run.deployment == cosim::Deployment::kMapped;
   const std::string checkpoint_path = (fs::path(dir) / io::kCheckpointFileName).string();
   // What identifies the run a checkpoint belongs to: its resolved run file and track model.
   const std::string identity = std::string(TrackLabel(track)) + "\n" + io::FormatResolvedRun(run.spec);
   std::optional<StateArchive> resume_from;
   if (checkpoints.resume) {
     if (mapped)
-      throw InputError(fmt::format("{}: error: run.deployment: a mapped run has no checkpoints to resume from; "
-                                   "expected in_process, got mapped\n",
-                                   run.source.path));
+      throw InputError(
+          fmt::format("{}: error: run.deployment: a mapped run has no checkpoints to resume from; "
+                      "expected in_process, got mapped\n",
+                      run.source.path));
     resume_from = io::ReadCheckpointFile(checkpoint_path);
     if (!resume_from->Has("run.identity") || resume_from->Text("run.identity") != identity)
       throw InputError(fmt::format(
@@ -404,7 +406,7 @@ cosim::RunOutcome RunOnTrack(const LoadedRun& run, const cosim::RunParameters& p
           checkpoint_path, run.source.path, TrackLabel(track)));
   }
   results::RunResultWriter writer(run.model, parameters, dir, TrackLabel(track), progress,
-                         resume_from ? results::ResultFileMode::kAppend : results::ResultFileMode::kNew);
+                                  resume_from ? results::ResultFileMode::kAppend : results::ResultFileMode::kNew);
   StopRecorder caller(also);
   cosim::RunObserverPair observer(&writer, &caller);
   cosim::RunCheckpoints every;
@@ -484,9 +486,10 @@ cosim::RunOutcome RunStudyRun(const LoadedRun& run, const cosim::RunParameters& 
   // A run stopped by a model outside its validity is no verdict on the vehicle: counting it as
   // unstable would report a critical speed that the model, not the vehicle, set.
   if (outcome.outside_validity)
-    throw InputError(fmt::format("{}: error: the run {} stopped with a model outside its validity, so it says nothing "
-                                 "about hunting: {}\n",
-                                 run.source.path, which, outcome.failure));
+    throw InputError(
+        fmt::format("{}: error: the run {} stopped with a model outside its validity, so it says nothing "
+                    "about hunting: {}\n",
+                    run.source.path, which, outcome.failure));
   return outcome;
 }
 
@@ -495,7 +498,7 @@ cosim::RunOutcome RunStudyRun(const LoadedRun& run, const cosim::RunParameters& 
    one at a time: their two-thread safety (CHOLMOD, the mapped deployment's pinning) is untested. */
 int StudyRunsAtATime(cosim::TrackFlexibility track, const cosim::RunObserver* also) {
   return track == cosim::TrackFlexibility::kRigid && also == nullptr && std::thread::hardware_concurrency() >= 2 ? 2
-                                                                                                               : 1;
+                                                                                                                 : 1;
 }
 
 /* The outcome of a completed run from its summary.json (a resumed study keeps it). */
@@ -526,9 +529,10 @@ void RunOnEveryTrack(const LoadedRun& run, const std::string& out_dir, bool prog
   if (resume) {
     std::error_code ec;
     if (!fs::is_regular_file(resolved_path, ec))
-      throw InputError(fmt::format("--out: error: '{}' holds no run to resume (no resolved-run.yaml); expected the "
-                                   "folder of an interrupted `ferro run`; hint: run without --resume\n",
-                                   out_dir));
+      throw InputError(
+          fmt::format("--out: error: '{}' holds no run to resume (no resolved-run.yaml); expected the "
+                      "folder of an interrupted `ferro run`; hint: run without --resume\n",
+                      out_dir));
     if (ReadText(resolved_path) != resolved)
       throw InputError(fmt::format(
           "--out: error: '{}' holds the results of another run: its resolved-run.yaml differs from this run's; "
@@ -572,8 +576,7 @@ void RunOnEveryTrack(const LoadedRun& run, const std::string& out_dir, bool prog
 
 std::vector<std::pair<std::string, cosim::CriticalSpeedSearch>> RunCriticalSpeedSearches(
     const LoadedRun& run, const std::string& out_dir, const TrackProgram& program, cosim::RunObserver* also,
-    const std::function<void(const std::string& label, const cosim::CriticalSpeedRun&)>& on_run,
-    std::string* stopped) {
+    const std::function<void(const std::string& label, const cosim::CriticalSpeedRun&)>& on_run, std::string* stopped) {
   MakeOutputDirectory(out_dir);
   const cosim::CriticalSpeedSpec& spec = run.spec.critical_speed;
   results::CriticalSpeedCsvWriter csv((fs::path(out_dir) / "critical_speed.csv").string());
@@ -605,8 +608,7 @@ std::vector<std::pair<std::string, cosim::CriticalSpeedSearch>> RunCriticalSpeed
 
 std::vector<std::pair<std::string, cosim::StabilityDiagram>> RunStabilityDiagrams(
     const LoadedRun& run, const std::string& out_dir, const TrackProgram& program, cosim::RunObserver* also,
-    const std::function<void(const std::string& label, const cosim::CriticalSpeedRun&, double initial_offset)>&
-        on_run,
+    const std::function<void(const std::string& label, const cosim::CriticalSpeedRun&, double initial_offset)>& on_run,
     std::string* stopped) {
   MakeOutputDirectory(out_dir);
   const cosim::StabilityDiagramSpec& spec = run.spec.stability_diagram;

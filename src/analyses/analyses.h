@@ -69,7 +69,7 @@ struct TrackStaticRun {
   int num_dofs{0};
   int num_beams{0};
   int num_springs{0};
-  double build_seconds{0.0};   ///< mesh and assembly, s
+  double build_seconds{0.0};  ///< mesh and assembly, s
   track::StaticSolution solution{};
 };
 /// @throws InputError with the preprocessor's problems if the FE track cannot be built.
@@ -86,16 +86,16 @@ using StepProgressFn = std::function<bool(long done, long total, double t)>;
 /// output_every steps), summary.json (with "completed", "t_end" and, when stopped, "failure")
 /// and the VTK series in `out_dir`.
 struct TrackDynamicRun {
-  bool completed{false};       ///< every step was done (false: stopped by on_step)
-  double t_end{0.0};           ///< the time reached, s
-  std::string failure{};       ///< why it stopped, when !completed
+  bool completed{false};  ///< every step was done (false: stopped by on_step)
+  double t_end{0.0};      ///< the time reached, s
+  std::string failure{};  ///< why it stopped, when !completed
   int num_dofs{0};
-  long steps{0};               ///< steps done (the total unless stopped)
-  double time_step{0.0};       ///< s
-  double step_ms_mean{0.0};    ///< wall time per step, integration only, ms
-  double iterations_mean{0.0}; ///< predictor–corrector iterations per step
+  long steps{0};                ///< steps done (the total unless stopped)
+  double time_step{0.0};        ///< s
+  double step_ms_mean{0.0};     ///< wall time per step, integration only, ms
+  double iterations_mean{0.0};  ///< predictor–corrector iterations per step
   int iterations_max{0};
-  double solves_mean{0.0};     ///< linear solves per step
+  double solves_mean{0.0};  ///< linear solves per step
   int vtk_frames{0};
   std::string summary_json{};  ///< the text of summary.json
 };
@@ -118,15 +118,15 @@ TrackDynamicRun RunTrackDynamic(const std::string& path, const LoadedTrack& load
 
 /// Reads a multibody model file. @returns null after reporting to `diagnostics`.
 std::unique_ptr<io::MbsSpec> LoadMbsFile(const ModelSource& source, const std::vector<schema::Override>& overrides,
-                                     Diagnostics* diagnostics);
+                                         Diagnostics* diagnostics);
 
 /// The multibody run: static equilibrium first when the file asks, then CVODE to t_end, writing
 /// bodies.csv, forces.csv, joints.csv, energy.csv, summary.json (and VTK) into `out_dir`.
 struct MbsRun {
-  bool completed{false};              ///< reached t_end (false: stopped by on_sample)
-  double t_end{0.0};                  ///< the time reached, s
-  std::string failure{};              ///< why it stopped, when !completed
-  bool static_solved{false};          ///< the file asked for the static equilibrium
+  bool completed{false};      ///< reached t_end (false: stopped by on_sample)
+  double t_end{0.0};          ///< the time reached, s
+  std::string failure{};      ///< why it stopped, when !completed
+  bool static_solved{false};  ///< the file asked for the static equilibrium
   multibody::StaticResult static_result{};
   double static_seconds{0.0};
   long samples{0};
@@ -252,8 +252,7 @@ std::vector<std::pair<std::string, cosim::CriticalSpeedSearch>> RunCriticalSpeed
 /// finished, with its label.
 std::vector<std::pair<std::string, cosim::StabilityDiagram>> RunStabilityDiagrams(
     const LoadedRun& run, const std::string& out_dir, const TrackProgram& program, cosim::RunObserver* also,
-    const std::function<void(const std::string& label, const cosim::CriticalSpeedRun&, double initial_offset)>&
-        on_run,
+    const std::function<void(const std::string& label, const cosim::CriticalSpeedRun&, double initial_offset)>& on_run,
     std::string* stopped = nullptr);
 
 }  // namespace ferro::analyses

@@ -18,7 +18,8 @@ constexpr const char* kSperlingWeighting[3] = {"B lateral", "B lateral", "B vert
 
 nlohmann::ordered_json PerAxis(const RideComfortResult& r, const Vec3& v) {
   nlohmann::ordered_json j;
-  for (int i = 0; i < 3; ++i) j[kAxisNames[i]] = r.has_axis[i] && std::isfinite(v[i]) ? nlohmann::ordered_json(v[i]) : nullptr;
+  for (int i = 0; i < 3; ++i)
+    j[kAxisNames[i]] = r.has_axis[i] && std::isfinite(v[i]) ? nlohmann::ordered_json(v[i]) : nullptr;
   return j;
 }
 
@@ -68,8 +69,7 @@ void WriteComfortJson(const std::string& path, const ComfortRecordInfo& info, co
   j["periods"] = periods;
   nlohmann::ordered_json blocks = nlohmann::ordered_json::array();
   for (Eigen::Index k = 0; k < r.block_rms_m_s2.rows(); ++k) {
-    blocks.push_back({{"t_end_s", r.block_end_t_s[k]},
-                      {"rms_m_s2", PerAxis(r, r.block_rms_m_s2.row(k).transpose())}});
+    blocks.push_back({{"t_end_s", r.block_end_t_s[k]}, {"rms_m_s2", PerAxis(r, r.block_rms_m_s2.row(k).transpose())}});
   }
   j["blocks_5s"] = blocks;
 

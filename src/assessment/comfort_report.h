@@ -12,10 +12,10 @@ namespace ferro::assessment {
 
 /// What the record was (echoed in comfort.json).
 struct ComfortRecordInfo {
-  std::string file{};        ///< the input file, as given.
-  Eigen::Index samples{0};   ///< number of samples.
-  double t0_s{0.0};          ///< time of the first sample, s.
-  double duration_s{0.0};    ///< (samples − 1) / f_s, s.
+  std::string file{};       ///< the input file, as given.
+  Eigen::Index samples{0};  ///< number of samples.
+  double t0_s{0.0};         ///< time of the first sample, s.
+  double duration_s{0.0};   ///< (samples − 1) / f_s, s.
 };
 
 /// Writes comfort.json at `path`. Numbers in SI (m/s², s, Hz); an axis not given is null.

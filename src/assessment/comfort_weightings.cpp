@@ -60,12 +60,8 @@ WeightingParameters ParametersOf(Weighting w) {
       p.q5 = p.q6 = 0.8;
       p.k = 0.4;
       break;
-    case Weighting::kWc:
-      p.f3_hz = p.f4_hz = 8.0;
-      break;
-    case Weighting::kWd:
-      p.f3_hz = p.f4_hz = 2.0;
-      break;
+    case Weighting::kWc: p.f3_hz = p.f4_hz = 8.0; break;
+    case Weighting::kWd: p.f3_hz = p.f4_hz = 2.0; break;
     case Weighting::kWp:
       p.f1_hz = 0.0;  // no band-limiting high-pass
       p.f3_hz = p.f4_hz = 2.0;
@@ -118,8 +114,8 @@ double SperlingWeightingMagnitude(SperlingDirection d, double f_hz) {
   const double num = kSperlingN1Squared * f2 + (kSperlingN2 * f2) * (kSperlingN2 * f2);
   const double re = kSperlingD0 - kSperlingD2 * f2;
   const double im = kSperlingD1 * f_hz - kSperlingD3 * f2 * f_hz;
-  const double g = d == SperlingDirection::kVertical ? kSperlingGainVertical
-                                                     : kSperlingLateralFactor * kSperlingGainVertical;
+  const double g =
+      d == SperlingDirection::kVertical ? kSperlingGainVertical : kSperlingLateralFactor * kSperlingGainVertical;
   return g * std::sqrt(num / (re * re + im * im));
 }
 
@@ -140,8 +136,8 @@ std::vector<AnalogSection> SperlingSections(SperlingDirection d) {
   const double gamma = kSperlingD1 / kSperlingD3 + beta * pr;
   FERRO_DEMAND(beta > 0.0 && gamma > 0.0);  // the pair is in the left half plane
 
-  const double g = d == SperlingDirection::kVertical ? kSperlingGainVertical
-                                                     : kSperlingLateralFactor * kSperlingGainVertical;
+  const double g =
+      d == SperlingDirection::kVertical ? kSperlingGainVertical : kSperlingLateralFactor * kSperlingGainVertical;
   const double inv2pi = 1.0 / kTwoPi;
   // Section 1: (n2 p² + n1 p) / (d3 (p² + β p + γ)) with p = s/(2π).
   AnalogSection pair;

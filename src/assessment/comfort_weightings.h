@@ -56,17 +56,17 @@ std::string_view ToString(Weighting w);
 
 /// The parameters of one weighting (frequencies in Hz; 0 means "stage absent").
 struct WeightingParameters {
-  double f1_hz{0.0};   ///< band-limiting high-pass corner; 0: no high-pass (Wp).
-  double f2_hz{0.0};   ///< band-limiting low-pass corner, > 0.
-  double q1{0.0};      ///< band-limiting quality factor (1/√2: Butterworth).
-  double f3_hz{0.0};   ///< a-v transition zero, > 0.
-  double f4_hz{0.0};   ///< a-v transition pole pair, > 0.
-  double q4{0.0};      ///< a-v transition quality factor, > 0.
-  double f5_hz{0.0};   ///< upward-step zero pair; 0: no upward step.
-  double f6_hz{0.0};   ///< upward-step pole pair.
-  double q5{0.0};      ///< upward-step zero quality factor.
-  double q6{0.0};      ///< upward-step pole quality factor.
-  double k{1.0};       ///< gain (below f5 if there is an upward step).
+  double f1_hz{0.0};  ///< band-limiting high-pass corner; 0: no high-pass (Wp).
+  double f2_hz{0.0};  ///< band-limiting low-pass corner, > 0.
+  double q1{0.0};     ///< band-limiting quality factor (1/√2: Butterworth).
+  double f3_hz{0.0};  ///< a-v transition zero, > 0.
+  double f4_hz{0.0};  ///< a-v transition pole pair, > 0.
+  double q4{0.0};     ///< a-v transition quality factor, > 0.
+  double f5_hz{0.0};  ///< upward-step zero pair; 0: no upward step.
+  double f6_hz{0.0};  ///< upward-step pole pair.
+  double q5{0.0};     ///< upward-step zero quality factor.
+  double q6{0.0};     ///< upward-step pole quality factor.
+  double k{1.0};      ///< gain (below f5 if there is an upward step).
 };
 
 /// The EN 12299 parameters of `w` (table above).

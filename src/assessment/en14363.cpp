@@ -33,9 +33,10 @@ VecX SlidingMeanOverDistance(const Eigen::Ref<const VecX>& s, const Eigen::Ref<c
                              const SlidingMeanOptions& options, VecX* centres_m) {
   CheckSameSize(s, x, "sliding mean");
   FERRO_THROW_UNLESS(s.size() >= 2, fmt::format("expected at least 2 samples for a sliding mean, got {}", s.size()));
-  FERRO_THROW_UNLESS(std::isfinite(options.window_m) && options.window_m > 0.0 && std::isfinite(options.step_m) &&
-                         options.step_m > 0.0,
-                     fmt::format("expected a window and a step > 0 m, got {} and {}", options.window_m, options.step_m));
+  FERRO_THROW_UNLESS(
+      std::isfinite(options.window_m) && options.window_m > 0.0 && std::isfinite(options.step_m) &&
+          options.step_m > 0.0,
+      fmt::format("expected a window and a step > 0 m, got {} and {}", options.window_m, options.step_m));
   const Eigen::Index n = s.size();
   for (Eigen::Index j = 1; j < n; ++j)
     FERRO_THROW_UNLESS(s[j] > s[j - 1], fmt::format("expected strictly increasing positions, got s[{}] = {} after "
@@ -89,8 +90,8 @@ SectionStatistics CalcSectionStatistics(const Eigen::Ref<const VecX>& values, co
 }
 
 std::optional<double> YOverQLimit(double curve_radius_m) {
-  FERRO_THROW_UNLESS(curve_radius_m > 0.0, fmt::format("expected a curve radius > 0 m (inf for straight track), got {}",
-                                                       curve_radius_m));
+  FERRO_THROW_UNLESS(curve_radius_m > 0.0,
+                     fmt::format("expected a curve radius > 0 m (inf for straight track), got {}", curve_radius_m));
   if (curve_radius_m >= kYOverQMinRadiusM) return kYOverQLimit;
   return std::nullopt;
 }
@@ -107,8 +108,9 @@ double TrackShiftForceRmsLimit(double static_axle_load_n, double alpha) {
 }
 
 double BogieFrameAccelerationRmsLimit(double bogie_mass_kg) {
-  FERRO_THROW_UNLESS(std::isfinite(bogie_mass_kg) && bogie_mass_kg > 0.0 && bogie_mass_kg < kBogieMassWithoutYPlusLimitKg,
-                     fmt::format("expected a bogie mass in (0, 60000) kg for the ÿ+ limit, got {}", bogie_mass_kg));
+  FERRO_THROW_UNLESS(
+      std::isfinite(bogie_mass_kg) && bogie_mass_kg > 0.0 && bogie_mass_kg < kBogieMassWithoutYPlusLimitKg,
+      fmt::format("expected a bogie mass in (0, 60000) kg for the ÿ+ limit, got {}", bogie_mass_kg));
   return 0.5 * (12.0 - bogie_mass_kg / 1000.0 / 5.0);
 }
 
@@ -116,12 +118,12 @@ VecX BandPassAround(double fs_hz, const Eigen::Ref<const VecX>& x, double f0_hz,
   const double lo = f0_hz - options.half_band_hz, hi = f0_hz + options.half_band_hz;
   FERRO_THROW_UNLESS(options.half_band_hz > 0.0 && lo > 0.0,
                      fmt::format("expected f0 > the half band {} Hz > 0, got f0 = {} Hz", options.half_band_hz, f0_hz));
-  FERRO_THROW_UNLESS(std::isfinite(fs_hz) && fs_hz > 2.0 * hi,
-                     fmt::format("expected a sampling rate above twice the band's upper edge {} Hz, got {} Hz", hi,
-                                 fs_hz));
-  FERRO_THROW_UNLESS(options.order >= 1 && options.order <= IirCascade::kMaxSections,
-                     fmt::format("expected a band-pass order in [1, {}], got {}", IirCascade::kMaxSections,
-                                 options.order));
+  FERRO_THROW_UNLESS(
+      std::isfinite(fs_hz) && fs_hz > 2.0 * hi,
+      fmt::format("expected a sampling rate above twice the band's upper edge {} Hz, got {} Hz", hi, fs_hz));
+  FERRO_THROW_UNLESS(
+      options.order >= 1 && options.order <= IirCascade::kMaxSections,
+      fmt::format("expected a band-pass order in [1, {}], got {}", IirCascade::kMaxSections, options.order));
   const IirCascade filter = IirCascade::Design(ButterworthBandPass(options.order, lo, hi), fs_hz);
   VecX y(x.size());
   filter.Filter(x, y);
@@ -142,7 +144,8 @@ StabilityAssessment AssessStability(double fs_hz, const Eigen::Ref<const VecX>& 
     return r;
   }
   r.evaluated = true;
-  const auto centres = static_cast<int>(std::floor((options.f0_max_hz - options.f0_min_hz) / options.f0_step_hz + 1e-9));
+  const auto centres =
+      static_cast<int>(std::floor((options.f0_max_hz - options.f0_min_hz) / options.f0_step_hz + 1e-9));
   VecX positions;
   for (int i = 0; i <= centres; ++i) {
     const double f0 = options.f0_min_hz + i * options.f0_step_hz;
@@ -183,9 +186,9 @@ TestZoneEstimate EstimateTestZone(std::span<const double> values, double k) {
 }
 
 VecX LowPassForce(double fs_hz, const Eigen::Ref<const VecX>& x, const En14363Options& options) {
-  FERRO_THROW_UNLESS(std::isfinite(fs_hz) && fs_hz > 2.0 * options.lowpass_hz,
-                     fmt::format("expected a sampling rate above twice the {} Hz low-pass, got {} Hz",
-                                 options.lowpass_hz, fs_hz));
+  FERRO_THROW_UNLESS(
+      std::isfinite(fs_hz) && fs_hz > 2.0 * options.lowpass_hz,
+      fmt::format("expected a sampling rate above twice the {} Hz low-pass, got {} Hz", options.lowpass_hz, fs_hz));
   const std::vector<AnalogSection> sections = ButterworthLowPass(options.lowpass_order, options.lowpass_hz);
   const IirCascade filter = IirCascade::Design(sections, fs_hz);
   VecX y(x.size());
@@ -220,9 +223,9 @@ VecX BandPassAcceleration(double fs_hz, const Eigen::Ref<const VecX>& a, const E
   FERRO_THROW_UNLESS(std::isfinite(fs_hz) && fs_hz > 2.0 * options.accel_lowpass_hz,
                      fmt::format("expected a sampling rate above twice the {} Hz low-pass, got {} Hz",
                                  options.accel_lowpass_hz, fs_hz));
-  FERRO_THROW_UNLESS(options.accel_order >= 1 && options.accel_order <= IirCascade::kMaxSections,
-                     fmt::format("expected a band-pass order in [1, {}], got {}", IirCascade::kMaxSections,
-                                 options.accel_order));
+  FERRO_THROW_UNLESS(
+      options.accel_order >= 1 && options.accel_order <= IirCascade::kMaxSections,
+      fmt::format("expected a band-pass order in [1, {}], got {}", IirCascade::kMaxSections, options.accel_order));
   std::vector<AnalogSection> sections = ButterworthHighPass(options.accel_order, options.accel_highpass_hz);
   const std::vector<AnalogSection> low = ButterworthLowPass(options.accel_order, options.accel_lowpass_hz);
   sections.insert(sections.end(), low.begin(), low.end());
@@ -275,8 +278,7 @@ WheelAssessment AssessWheel(double fs_hz, const Eigen::Ref<const VecX>& s, const
 }
 
 AxleAssessment AssessAxle(double fs_hz, const Eigen::Ref<const VecX>& s, const Eigen::Ref<const VecX>& sum_y_n,
-                          double static_axle_load_n, double alpha, const En14363Options& options,
-                          VecX* sum_y_2m) {
+                          double static_axle_load_n, double alpha, const En14363Options& options, VecX* sum_y_2m) {
   CheckSameSize(s, sum_y_n, "sum Y");
   AxleAssessment a;
   a.sum_y_limit_n = TrackShiftForceLimit(static_axle_load_n, alpha);

@@ -79,10 +79,10 @@ VecX SlidingMeanOverDistance(const Eigen::Ref<const VecX>& s, const Eigen::Ref<c
 
 /// Percentiles of a signal over a section (EN 14363's statistical values).
 struct SectionStatistics {
-  double p_low{0.0};     ///< P0.15 %.
-  double median{0.0};    ///< P50 % (the quasi-static value).
-  double p_high{0.0};    ///< P99.85 %.
-  double max_abs{0.0};   ///< max(|P0.15 %|, |P99.85 %|): the value checked against a limit.
+  double p_low{0.0};    ///< P0.15 %.
+  double median{0.0};   ///< P50 % (the quasi-static value).
+  double p_high{0.0};   ///< P99.85 %.
+  double max_abs{0.0};  ///< max(|P0.15 %|, |P99.85 %|): the value checked against a limit.
 };
 
 /// Percent points of the statistics.
@@ -97,12 +97,13 @@ SectionStatistics CalcSectionStatistics(const Eigen::Ref<const VecX>& values, co
 
 /// The instability criterion's processing (see the file comment).
 struct StabilityOptions {
-  double half_band_hz{2.0};                 ///< the band is f0 ± half_band_hz (> 0).
-  int order{4};                             ///< order of the Butterworth band-pass's low-pass prototype (UNVERIFIED), 1 … 8.
+  double half_band_hz{2.0};  ///< the band is f0 ± half_band_hz (> 0).
+  int order{4};              ///< order of the Butterworth band-pass's low-pass prototype (UNVERIFIED), 1 … 8.
   SlidingMeanOptions sliding{100.0, 10.0};  ///< the sliding r.m.s.: 100 m windows every 10 m.
   double f0_min_hz{3.0};                    ///< lowest band centre tried, Hz (> half_band_hz).
   double f0_max_hz{15.0};                   ///< highest band centre tried, Hz (≥ f0_min_hz).
-  double f0_step_hz{0.5};                   ///< between the centres tried, Hz (> 0; the band is flat to 2e-5 within ±0.25 Hz of its centre).
+  double f0_step_hz{
+      0.5};  ///< between the centres tried, Hz (> 0; the band is flat to 2e-5 within ±0.25 Hz of its centre).
 };
 
 /// The instability criterion applied to one signal.
@@ -117,9 +118,9 @@ struct StabilityAssessment {
 
 /// The filtering and evaluation of EN 14363 wheel and axle forces.
 struct En14363Options {
-  double lowpass_hz{20.0};        ///< low-pass cut-off, Hz (> 0; the 2005 table says ≥ 20 Hz for ΣY, Y/Q).
-  int lowpass_order{4};           ///< Butterworth order (UNVERIFIED), 1 … 16.
-  SlidingMeanOptions sliding{};   ///< 2 m window, 0.5 m step.
+  double lowpass_hz{20.0};       ///< low-pass cut-off, Hz (> 0; the 2005 table says ≥ 20 Hz for ΣY, Y/Q).
+  int lowpass_order{4};          ///< Butterworth order (UNVERIFIED), 1 … 16.
+  SlidingMeanOptions sliding{};  ///< 2 m window, 0.5 m step.
   SectionPercentiles percentiles{};
   double accel_highpass_hz{0.4};  ///< lower edge of the ÿ*, z̈* band-pass, Hz (> 0).
   double accel_lowpass_hz{10.0};  ///< upper edge, Hz (> accel_highpass_hz).
@@ -129,26 +130,26 @@ struct En14363Options {
 
 /// Running-safety check of one wheel over a section.
 struct WheelAssessment {
-  SectionStatistics y_over_q_2m{};   ///< statistics of (Y/Q)_2m.
+  SectionStatistics y_over_q_2m{};         ///< statistics of (Y/Q)_2m.
   std::optional<double> y_over_q_limit{};  ///< 0.8 for R ≥ 250 m; none for R < 250 m.
-  bool y_over_q_pass{true};          ///< y_over_q_2m.max_abs ≤ limit (true if there is no limit).
-  double y_qst_n{0.0};               ///< quasi-static Y (P50 of the filtered Y), N.
-  double q_qst_n{0.0};               ///< quasi-static Q (P50 of the filtered Q), N.
-  double q_max_n{0.0};               ///< P99.85 of the filtered Q, N.
+  bool y_over_q_pass{true};                ///< y_over_q_2m.max_abs ≤ limit (true if there is no limit).
+  double y_qst_n{0.0};                     ///< quasi-static Y (P50 of the filtered Y), N.
+  double q_qst_n{0.0};                     ///< quasi-static Q (P50 of the filtered Q), N.
+  double q_max_n{0.0};                     ///< P99.85 of the filtered Q, N.
 };
 
 /// Track-loading check of one axle over a section.
 struct AxleAssessment {
-  SectionStatistics sum_y_2m{};      ///< statistics of (ΣY)_2m, N.
-  double sum_y_limit_n{0.0};         ///< α (10 kN + P/3), N.
-  bool sum_y_pass{true};             ///< sum_y_2m.max_abs ≤ limit.
+  SectionStatistics sum_y_2m{};  ///< statistics of (ΣY)_2m, N.
+  double sum_y_limit_n{0.0};     ///< α (10 kN + P/3), N.
+  bool sum_y_pass{true};         ///< sum_y_2m.max_abs ≤ limit.
 };
 
 /// The EN 14363 track-loading limits of one wheel (UNVERIFIED values, see the file comment).
 struct WheelForceLimits {
-  double q_max_n{0.0};       ///< Q_lim = min(90 kN + Q0, Q_V), N.
-  double y_qst_n{60.0e3};    ///< Y_qst,lim, N.
-  double q_qst_n{145.0e3};   ///< Q_qst,lim, N.
+  double q_max_n{0.0};      ///< Q_lim = min(90 kN + Q0, Q_V), N.
+  double y_qst_n{60.0e3};   ///< Y_qst,lim, N.
+  double q_qst_n{145.0e3};  ///< Q_qst,lim, N.
 };
 
 /// The track-loading limits for the static wheel load Q0 (N, ≥ 0) at the speed V (m/s, ≥ 0).
@@ -233,8 +234,7 @@ double BogieFrameAccelerationRmsLimit(double bogie_mass_kg);
 /// options.order: flat across the band, −3 dB at its edges), applied to x at fs_hz from the
 /// steady state of x[0] (a quasi-static curving force or acceleration passes without a transient).
 /// @throws ferro::Error if f0 ≤ half_band, fs_hz ≤ 2 (f0 + half_band) or the order is outside [1, 8].
-VecX BandPassAround(double fs_hz, const Eigen::Ref<const VecX>& x, double f0_hz,
-                    const StabilityOptions& options = {});
+VecX BandPassAround(double fs_hz, const Eigen::Ref<const VecX>& x, double f0_hz, const StabilityOptions& options = {});
 
 /// The instability criterion on the signal x(s) sampled at fs_hz at the positions s (m, strictly
 /// increasing): for each band centre f0 tried, the sliding r.m.s. of the band-passed x; the band

@@ -113,8 +113,7 @@ double IirCascade::Step(double x, IirState* state) const {
 }
 
 void IirCascade::Filter(const Eigen::Ref<const VecX>& x, Eigen::Ref<VecX> y) const {
-  FERRO_THROW_UNLESS(y.size() == x.size(),
-                     fmt::format("expected an output of {} samples, got {}", x.size(), y.size()));
+  FERRO_THROW_UNLESS(y.size() == x.size(), fmt::format("expected an output of {} samples, got {}", x.size(), y.size()));
   if (x.size() == 0) return;
   IirState state;
   InitializeSteadyState(x[0], &state);
@@ -125,9 +124,9 @@ namespace {
 
 /* The Butterworth prototype's sections for cut-off ω_c; high_pass applies s → ω_c²/s. */
 std::vector<AnalogSection> Butterworth(int order, double fc_hz, bool high_pass) {
-  FERRO_THROW_UNLESS(order >= 1 && order <= 2 * IirCascade::kMaxSections,
-                     fmt::format("expected a Butterworth order from 1 to {}, got {}",
-                                 2 * IirCascade::kMaxSections, order));
+  FERRO_THROW_UNLESS(
+      order >= 1 && order <= 2 * IirCascade::kMaxSections,
+      fmt::format("expected a Butterworth order from 1 to {}, got {}", 2 * IirCascade::kMaxSections, order));
   FERRO_THROW_UNLESS(std::isfinite(fc_hz) && fc_hz > 0.0,
                      fmt::format("expected a cut-off frequency > 0 Hz, got {}", fc_hz));
   const double wc = kTwoPi * fc_hz;
@@ -171,9 +170,9 @@ std::vector<AnalogSection> ButterworthLowPass(int order, double fc_hz) { return 
 std::vector<AnalogSection> ButterworthHighPass(int order, double fc_hz) { return Butterworth(order, fc_hz, true); }
 
 std::vector<AnalogSection> ButterworthBandPass(int order, double f_lo_hz, double f_hi_hz) {
-  FERRO_THROW_UNLESS(order >= 1 && order <= IirCascade::kMaxSections,
-                     fmt::format("expected a Butterworth band-pass order in [1, {}], got {}", IirCascade::kMaxSections,
-                                 order));
+  FERRO_THROW_UNLESS(
+      order >= 1 && order <= IirCascade::kMaxSections,
+      fmt::format("expected a Butterworth band-pass order in [1, {}], got {}", IirCascade::kMaxSections, order));
   FERRO_THROW_UNLESS(std::isfinite(f_lo_hz) && std::isfinite(f_hi_hz) && f_lo_hz > 0.0 && f_hi_hz > f_lo_hz,
                      fmt::format("expected band edges 0 < f_lo < f_hi, got {} and {} Hz", f_lo_hz, f_hi_hz));
   const double w0_sq = kTwoPi * f_lo_hz * kTwoPi * f_hi_hz, B = kTwoPi * (f_hi_hz - f_lo_hz);

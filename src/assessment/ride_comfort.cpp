@@ -59,9 +59,9 @@ RideComfortResult EvaluateRideComfort(double fs_hz, double t0_s, const Eigen::Re
   for (int i = 0; i < 3; ++i) {
     r.has_axis[i] = axes[i]->size() > 0;
     if (!r.has_axis[i]) continue;
-    FERRO_THROW_UNLESS(n == 0 || axes[i]->size() == n,
-                       fmt::format("expected the acceleration axes to have the same length, got {} and {}", n,
-                                   axes[i]->size()));
+    FERRO_THROW_UNLESS(
+        n == 0 || axes[i]->size() == n,
+        fmt::format("expected the acceleration axes to have the same length, got {} and {}", n, axes[i]->size()));
     n = axes[i]->size();
   }
   FERRO_THROW_UNLESS(n > 0, "expected at least one acceleration axis, got none");
@@ -107,8 +107,7 @@ RideComfortResult EvaluateRideComfort(double fs_hz, double t0_s, const Eigen::Re
   for (Eigen::Index k = 0; k < blocks; ++k)
     r.block_end_t_s[k] = t0_s + static_cast<double>((k + 1) * r.block_samples) / fs_hz;
   r.cc_t_s.resize(n_cc);
-  for (Eigen::Index k = 0; k < n_cc; ++k)
-    r.cc_t_s[k] = t0_s + static_cast<double>(cc_window - 1 + k * cc_step) / fs_hz;
+  for (Eigen::Index k = 0; k < n_cc; ++k) r.cc_t_s[k] = t0_s + static_cast<double>(cc_window - 1 + k * cc_step) / fs_hz;
 
   // 4. Periods of 60 blocks (5 min); P95 of each axis over a period; N_MV.
   const Eigen::Index per_period =

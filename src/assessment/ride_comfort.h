@@ -37,39 +37,39 @@ namespace ferro::assessment {
 
 /// Options of the comfort evaluation; the defaults are EN 12299's.
 struct RideComfortOptions {
-  double block_s{5.0};        ///< r.m.s. block T, s (> 0; rounded to whole samples).
-  double period_s{300.0};     ///< evaluation period, s (a whole number of blocks ≥ 1).
-  double percentile{95.0};    ///< percentile of the block values in a period, % in [0, 100].
-  double cc_window_s{5.0};    ///< continuous comfort window T_c, s (> 0). UNVERIFIED: 5 s as comfpy.
-  double cc_step_s{0.1};      ///< interval between Cc values, s (> 0; whole samples, ≥ 1).
+  double block_s{5.0};      ///< r.m.s. block T, s (> 0; rounded to whole samples).
+  double period_s{300.0};   ///< evaluation period, s (a whole number of blocks ≥ 1).
+  double percentile{95.0};  ///< percentile of the block values in a period, % in [0, 100].
+  double cc_window_s{5.0};  ///< continuous comfort window T_c, s (> 0). UNVERIFIED: 5 s as comfpy.
+  double cc_step_s{0.1};    ///< interval between Cc values, s (> 0; whole samples, ≥ 1).
 };
 
 /// One evaluation period (5 min, or the whole record if shorter).
 struct ComfortPeriod {
-  double t_start_s{0.0};       ///< start of the first block, s.
-  double t_end_s{0.0};         ///< end of the last block, s.
-  int num_blocks{0};           ///< 5 s blocks in the period (60 for a complete 5 min period).
+  double t_start_s{0.0};          ///< start of the first block, s.
+  double t_end_s{0.0};            ///< end of the last block, s.
+  int num_blocks{0};              ///< 5 s blocks in the period (60 for a complete 5 min period).
   Vec3 a_p95_m_s2{Vec3::Zero()};  ///< a_XP95, a_YP95, a_ZP95, m/s² (0 for an axis not given).
-  double n_mv{0.0};            ///< N_MV = 6 |a_p95|.
+  double n_mv{0.0};               ///< N_MV = 6 |a_p95|.
 };
 
 /// What EvaluateRideComfort computes. Axis order everywhere: x, y, z.
 struct RideComfortResult {
-  double fs_hz{0.0};                  ///< sampling rate, Hz.
-  Eigen::Index block_samples{0};      ///< samples per r.m.s. block.
-  std::array<bool, 3> has_axis{};     ///< the axes given (an absent axis counts as 0 in N_MV).
-  std::vector<ComfortPeriod> periods; ///< complete periods; one partial period if none is complete.
-  bool partial{false};                ///< periods[0] is shorter than period_s.
-  int num_blocks{0};                  ///< complete 5 s blocks in the record.
-  int unused_blocks{0};               ///< blocks after the last complete period (not evaluated).
-  double n_mv{0.0};                   ///< the largest N_MV of the periods.
-  int n_mv_period{0};                 ///< index of that period.
-  VecX block_end_t_s;                 ///< (num_blocks) end time of each block, s.
-  MatX block_rms_m_s2;                ///< (num_blocks x 3) weighted 5 s r.m.s. values, m/s².
-  VecX cc_t_s;                        ///< (n_cc) end time of each continuous-comfort window, s.
-  MatX cc_m_s2;                       ///< (n_cc x 3) continuous comfort C_Cx, C_Cy, C_Cz, m/s².
+  double fs_hz{0.0};                     ///< sampling rate, Hz.
+  Eigen::Index block_samples{0};         ///< samples per r.m.s. block.
+  std::array<bool, 3> has_axis{};        ///< the axes given (an absent axis counts as 0 in N_MV).
+  std::vector<ComfortPeriod> periods;    ///< complete periods; one partial period if none is complete.
+  bool partial{false};                   ///< periods[0] is shorter than period_s.
+  int num_blocks{0};                     ///< complete 5 s blocks in the record.
+  int unused_blocks{0};                  ///< blocks after the last complete period (not evaluated).
+  double n_mv{0.0};                      ///< the largest N_MV of the periods.
+  int n_mv_period{0};                    ///< index of that period.
+  VecX block_end_t_s;                    ///< (num_blocks) end time of each block, s.
+  MatX block_rms_m_s2;                   ///< (num_blocks x 3) weighted 5 s r.m.s. values, m/s².
+  VecX cc_t_s;                           ///< (n_cc) end time of each continuous-comfort window, s.
+  MatX cc_m_s2;                          ///< (n_cc x 3) continuous comfort C_Cx, C_Cy, C_Cz, m/s².
   Vec3 weighted_rms_m_s2{Vec3::Zero()};  ///< weighted r.m.s. over the whole record, m/s².
-  Vec3 wz{Vec3::Zero()};              ///< Sperling's Wz per axis (NaN for an axis not given).
+  Vec3 wz{Vec3::Zero()};                 ///< Sperling's Wz per axis (NaN for an axis not given).
 };
 
 /// Evaluates EN 12299 mean and continuous comfort and Sperling's Wz of one record.

@@ -30,7 +30,8 @@ void CalcBlockRms(const Eigen::Ref<const VecX>& x, Eigen::Index n, Eigen::Ref<Ve
   FERRO_THROW_UNLESS(n >= 1, fmt::format("expected a block of at least 1 sample, got {}", n));
   const Eigen::Index blocks = x.size() / n;
   FERRO_THROW_UNLESS(out.size() == blocks, fmt::format("expected storage for {} blocks, got {}", blocks, out.size()));
-  for (Eigen::Index k = 0; k < blocks; ++k) out[k] = std::sqrt(x.segment(k * n, n).squaredNorm() / static_cast<double>(n));
+  for (Eigen::Index k = 0; k < blocks; ++k)
+    out[k] = std::sqrt(x.segment(k * n, n).squaredNorm() / static_cast<double>(n));
 }
 
 Eigen::Index NumSlidingWindows(Eigen::Index size, Eigen::Index n, Eigen::Index step) {

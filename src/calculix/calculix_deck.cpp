@@ -66,8 +66,8 @@ Mat3 BeamFrame(const Vec3& p1, const Vec3& p2, const Vec3& z_ref, size_t e) {
 
 /* Elements of one kind sharing one property card (section, spring constant). */
 struct ElementSet {
-  std::string type;                             // U1, SPRING1, SPRING2
-  std::string property;                         // the card(s) after the element definitions
+  std::string type;                            // U1, SPRING1, SPRING2
+  std::string property;                        // the card(s) after the element definitions
   std::vector<std::array<int, 3>> elements{};  // id, node a, node b (b = 0 for SPRING1)
 };
 
@@ -120,8 +120,8 @@ class DeckBuilder {
   /* Orientation name for a frame given by its first two axes; "" for the world frame. */
   std::string Orientation(const Vec3& a, const Vec3& b) {
     if (a == Vec3::UnitX() && b == Vec3::UnitY()) return "";
-    const std::string key = fmt::format("{},{},{},{},{},{}", Num(a.x()), Num(a.y()), Num(a.z()), Num(b.x()),
-                                        Num(b.y()), Num(b.z()));
+    const std::string key =
+        fmt::format("{},{},{},{},{},{}", Num(a.x()), Num(a.y()), Num(a.z()), Num(b.x()), Num(b.y()), Num(b.z()));
     auto it = orientations_.find(key);
     if (it == orientations_.end()) {
       it = orientations_.emplace(key, fmt::format("OR{}", orientations_.size() + 1)).first;
@@ -142,8 +142,10 @@ class DeckBuilder {
   void AddLinearSpring(int a, int b, int dof, double k, const std::string& orientation) {
     if (k == 0.0) return;
     const std::string o = orientation.empty() ? "" : ",ORIENTATION=" + orientation;
-    if (b == 0) AddElement("SPRING1", fmt::format("{}\n{}\n{}\n", o, dof, Num(k)), a, 0);
-    else AddElement("SPRING2", fmt::format("{}\n{},{}\n{}\n", o, dof, dof, Num(k)), a, b);
+    if (b == 0)
+      AddElement("SPRING1", fmt::format("{}\n{}\n{}\n", o, dof, Num(k)), a, 0);
+    else
+      AddElement("SPRING2", fmt::format("{}\n{},{}\n{}\n", o, dof, dof, Num(k)), a, b);
   }
   std::string Material(double E, double nu) {
     const std::string key = Num(E) + ',' + Num(nu);
@@ -194,9 +196,8 @@ void DeckBuilder::AddBeam(size_t e) {
   for (int part = 0; part < 2; ++part) {
     const double kappa = std::max(1.0, 1e15 * 12.0 * s.E * I11[part] / (G_u1 * a * L * L));
     const Vec3& d = dir1[part];
-    const std::string property =
-        fmt::format(",MATERIAL={},SECTION=GENERAL\n{},{},0.,0.,{}\n{},{},{}\n", material, Num(a), Num(I11[part]),
-                    Num(kappa), Num(d.x()), Num(d.y()), Num(d.z()));
+    const std::string property = fmt::format(",MATERIAL={},SECTION=GENERAL\n{},{},0.,0.,{}\n{},{},{}\n", material,
+                                             Num(a), Num(I11[part]), Num(kappa), Num(d.x()), Num(d.y()), Num(d.z()));
     AddElement("U1", property, b.n1.value + 1, b.n2.value + 1);
   }
   if (nu != nu_needed && std::abs(k_torsion_missing) > 1e-14 * s.G * s.J / L) {
@@ -266,8 +267,10 @@ std::string DeckBuilder::Finish(const VecX& f) const {
   }
   for (size_t i = 0; i < sets_.size(); ++i) {
     const ElementSet& set = sets_[i];
-    if (set.type == "U1") out << "*BEAM SECTION,ELSET=E" << i + 1 << set.property;
-    else out << "*SPRING,ELSET=E" << i + 1 << set.property;
+    if (set.type == "U1")
+      out << "*BEAM SECTION,ELSET=E" << i + 1 << set.property;
+    else
+      out << "*SPRING,ELSET=E" << i + 1 << set.property;
   }
   const std::string eq = equations_.str();
   if (!eq.empty()) out << "*EQUATION\n" << eq;
@@ -456,8 +459,8 @@ bool RunJob(const fs::path& dir, const std::string& job, const CalculixRunOption
 void WriteCalculixDeck(const fem::Mesh& mesh, const VecX& nodal_loads, const std::optional<Vec3>& gravity_W,
                        const std::string& path) {
   FERRO_THROW_UNLESS(nodal_loads.size() == mesh.num_dofs(),
-                     fmt::format("CalculiX deck: expected nodal_loads of dim {} (6 per node), got {}",
-                                 mesh.num_dofs(), nodal_loads.size()));
+                     fmt::format("CalculiX deck: expected nodal_loads of dim {} (6 per node), got {}", mesh.num_dofs(),
+                                 nodal_loads.size()));
   FERRO_THROW_UNLESS(static_cast<int>(mesh.node_role.size()) == mesh.num_nodes() || mesh.node_role.empty(),
                      "CalculiX deck: node_role and node_p_W differ in size");
   DeckBuilder builder(mesh);
@@ -512,8 +515,8 @@ bool RunCalculix(const std::string& deck_path, VecX* u, std::string* message, co
   }
   std::string version;
   if (!IsCalculixAvailable(options.ccx, &version)) {
-    *message = fmt::format("CalculiX '{}' was not found or does not run; hint: apt-get install calculix-ccx",
-                           options.ccx);
+    *message =
+        fmt::format("CalculiX '{}' was not found or does not run; hint: apt-get install calculix-ccx", options.ccx);
     return false;
   }
   const fs::path dir = deck.parent_path();
@@ -554,7 +557,7 @@ bool RunCalculix(const std::string& deck_path, VecX* u, std::string* message, co
   VecX u_ref(6 * n);
   std::ostringstream block;
   block << "** ferro: refinement pass: nodes b (reference u1) and d (u - u1) for every mesh node\n*NODE\n";
-  auto b_node = [&](int i, int h) { return next_node + 4 * i + h; };      // h = 0 translations, 1 rotations
+  auto b_node = [&](int i, int h) { return next_node + 4 * i + h; };  // h = 0 translations, 1 rotations
   auto d_node = [&](int i, int h) { return next_node + 4 * i + 2 + h; };
   for (int i = 0; i < n; ++i)
     for (int k = 0; k < 4; ++k) block << next_node + 4 * i + k << ",0.,0.,0.\n";
@@ -565,8 +568,9 @@ bool RunCalculix(const std::string& deck_path, VecX* u, std::string* message, co
   block << "*EQUATION\n";
   for (int i = 0; i < n; ++i)
     for (int j = 0; j < 6; ++j)
-      block << "3\n" << d_node(i, j / 3) << ',' << j % 3 + 1 << ",1.," << i + 1 << ',' << j + 1 << ",-1.,"
-            << b_node(i, j / 3) << ',' << j % 3 + 1 << ",1.\n";
+      block << "3\n"
+            << d_node(i, j / 3) << ',' << j % 3 + 1 << ",1.," << i + 1 << ',' << j + 1 << ",-1.," << b_node(i, j / 3)
+            << ',' << j % 3 + 1 << ",1.\n";
   block << "*BOUNDARY\n";
   for (int i = 0; i < n; ++i)
     for (int j = 0; j < 6; ++j) {

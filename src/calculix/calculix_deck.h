@@ -87,8 +87,8 @@ struct CalculixRunReport {
 /// @param message    (out) on failure, what went wrong (ccx missing, ccx's *ERROR lines, a
 ///                   missing node in the .dat) and which log to read.
 /// @returns false on failure (u is then left unchanged).
-bool RunCalculix(const std::string& deck_path, VecX* u, std::string* message,
-                 const CalculixRunOptions& options = {}, CalculixRunReport* report = nullptr);
+bool RunCalculix(const std::string& deck_path, VecX* u, std::string* message, const CalculixRunOptions& options = {},
+                 CalculixRunReport* report = nullptr);
 
 /// Runs `ccx -i job` in the folder `dir` with OMP_NUM_THREADS = `threads` (no shell: any folder
 /// name is safe) and waits for it; its standard output and error go to dir/job.log (replaced).

@@ -116,8 +116,9 @@ void WriteCalculixDynamicDeck(const fem::Mesh& mesh, const CalculixDynamicCase& 
   const int N = mesh.num_nodes();
   const int n_dof = mesh.num_dofs();
   FERRO_THROW_UNLESS(c.dt > 0.0 && c.num_steps >= 1, "ccx dynamic deck: expected dt > 0 and num_steps >= 1");
-  FERRO_THROW_UNLESS(c.loads.size() == static_cast<size_t>(c.num_steps) + 1,
-                     fmt::format("ccx dynamic deck: expected {} load vectors, got {}", c.num_steps + 1, c.loads.size()));
+  FERRO_THROW_UNLESS(
+      c.loads.size() == static_cast<size_t>(c.num_steps) + 1,
+      fmt::format("ccx dynamic deck: expected {} load vectors, got {}", c.num_steps + 1, c.loads.size()));
   for (const VecX& f : c.loads)
     FERRO_THROW_UNLESS(f.size() == n_dof, "ccx dynamic deck: a load vector has the wrong size");
   const auto T = [](int n) { return n + 1; };
@@ -142,9 +143,8 @@ void WriteCalculixDynamicDeck(const fem::Mesh& mesh, const CalculixDynamicCase& 
   const int q0 = 2 * N + 1;
 
   std::ostringstream o;
-  o << "** Ferro: CalculiX direct integration (calculix/calculix_dynamic_deck.h): T nodes 1.." << N
-    << " (u), R nodes " << N + 1 << ".." << 2 * N << " (theta as translations), mode nodes " << q0 << ".."
-    << q0 + n_q - 1 << "\n*NODE\n";
+  o << "** Ferro: CalculiX direct integration (calculix/calculix_dynamic_deck.h): T nodes 1.." << N << " (u), R nodes "
+    << N + 1 << ".." << 2 * N << " (theta as translations), mode nodes " << q0 << ".." << q0 + n_q - 1 << "\n*NODE\n";
   for (int n = 0; n < N; ++n) {
     const Vec3& p = mesh.node_p_W[static_cast<size_t>(n)];
     o << T(n) << ',' << Real(p.x()) << ',' << Real(p.y()) << ',' << Real(p.z()) << '\n';
@@ -159,8 +159,10 @@ void WriteCalculixDynamicDeck(const fem::Mesh& mesh, const CalculixDynamicCase& 
   int element = 1;
   std::map<double, std::vector<int>> mass_sets;  // value → ccx nodes
   for (int n = 0; n < N; ++n) {
-    if (mass.translational[static_cast<size_t>(n)] > 0.0) mass_sets[mass.translational[static_cast<size_t>(n)]].push_back(T(n));
-    if (mass.rotational[static_cast<size_t>(n)] > 0.0) mass_sets[mass.rotational[static_cast<size_t>(n)]].push_back(Rn(n));
+    if (mass.translational[static_cast<size_t>(n)] > 0.0)
+      mass_sets[mass.translational[static_cast<size_t>(n)]].push_back(T(n));
+    if (mass.rotational[static_cast<size_t>(n)] > 0.0)
+      mass_sets[mass.rotational[static_cast<size_t>(n)]].push_back(Rn(n));
   }
   int set_index = 0;
   std::ostringstream mass_cards;
@@ -212,7 +214,8 @@ void WriteCalculixDynamicDeck(const fem::Mesh& mesh, const CalculixDynamicCase& 
   for (int d : loaded) {
     o << "*AMPLITUDE,NAME=A" << d << '\n';
     for (int k = 0; k <= c.num_steps; ++k)
-      o << Real(k * c.dt) << ',' << Real(c.loads[static_cast<size_t>(k)][d]) << ((k % 4 == 3 || k == c.num_steps) ? "\n" : ",");
+      o << Real(k * c.dt) << ',' << Real(c.loads[static_cast<size_t>(k)][d])
+        << ((k % 4 == 3 || k == c.num_steps) ? "\n" : ",");
   }
   o << "*NSET,NSET=NPRINT\n";
   for (int n : c.print_nodes) {

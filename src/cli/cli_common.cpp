@@ -24,7 +24,8 @@ analyses::LoadedTrack LoadTrack(const std::string& path, const std::vector<std::
   Diagnostics diagnostics;
   const std::vector<schema::Override> overrides = schema::ParseOverrideArguments(sets, &diagnostics);
   std::unique_ptr<const analyses::LoadedTrack> loaded;
-  if (!diagnostics.has_errors()) loaded = analyses::LoadTrackFile(analyses::ModelSource::File(path), overrides, &diagnostics);
+  if (!diagnostics.has_errors())
+    loaded = analyses::LoadTrackFile(analyses::ModelSource::File(path), overrides, &diagnostics);
   ReportDiagnostics(&diagnostics);
   return *loaded;
 }

@@ -51,15 +51,17 @@ int RunComfort(const ComfortOptions& o) {
             fmt::format("sampling rate too low; expected at least {} Hz (the weightings reach 80 Hz), got {:.6g} Hz",
                         a::kMinComfortSamplingRateHz, record.fs_hz));
   if (static_cast<double>(n) < options.block_s * record.fs_hz - 0.5)
-    d.Error({o.record_path, 0, 0}, "comfort.record",
-            fmt::format("record too short; expected at least one {} s block ({:.0f} samples), got {} samples ({:.6g} s)",
-                        options.block_s, options.block_s * record.fs_hz, n, duration));
+    d.Error(
+        {o.record_path, 0, 0}, "comfort.record",
+        fmt::format("record too short; expected at least one {} s block ({:.0f} samples), got {} samples ({:.6g} s)",
+                    options.block_s, options.block_s * record.fs_hz, n, duration));
   ferro::cli::ReportDiagnostics(&d);
   if (record.fs_hz < kRecommendedRateHz)
-    std::cerr << fmt::format("{}: warning: comfort.record: sampled at {:.6g} Hz; the digital weightings deviate from "
-                             "the analogue EN 12299 ones by more than 0.1 dB above 16-32 Hz below {} Hz "
-                             "(docs/assessment.md §2.2)\n",
-                             o.record_path, record.fs_hz, kRecommendedRateHz);
+    std::cerr << fmt::format(
+        "{}: warning: comfort.record: sampled at {:.6g} Hz; the digital weightings deviate from "
+        "the analogue EN 12299 ones by more than 0.1 dB above 16-32 Hz below {} Hz "
+        "(docs/assessment.md §2.2)\n",
+        o.record_path, record.fs_hz, kRecommendedRateHz);
 
   std::cout << fmt::format("comfort: {} ({} samples at {:.6g} Hz, {:.6g} s from t = {:.6g} s)\n", o.record_path, n,
                            record.fs_hz, duration, record.t_s[0]);
@@ -94,13 +96,15 @@ int RunComfort(const ComfortOptions& o) {
   }
   std::cout << fmt::format("N_MV = {:.3f} ({}; EN 12299 standard method)\n", r.n_mv, a::ComfortScale(r.n_mv));
   if (r.partial)
-    std::cout << fmt::format("note: the record holds {} blocks of {} s; EN 12299 evaluates 5 min periods of 60 "
-                             "blocks, so this N_MV is from a partial period\n",
-                             r.num_blocks, options.block_s);
+    std::cout << fmt::format(
+        "note: the record holds {} blocks of {} s; EN 12299 evaluates 5 min periods of 60 "
+        "blocks, so this N_MV is from a partial period\n",
+        r.num_blocks, options.block_s);
   else if (r.periods.size() > 1 || r.unused_blocks > 0)
-    std::cout << fmt::format("note: {} periods of 5 min (N_MV above is the largest, period {}); {} trailing blocks "
-                             "not evaluated\n",
-                             r.periods.size(), r.n_mv_period, r.unused_blocks);
+    std::cout << fmt::format(
+        "note: {} periods of 5 min (N_MV above is the largest, period {}); {} trailing blocks "
+        "not evaluated\n",
+        r.periods.size(), r.n_mv_period, r.unused_blocks);
   std::cout << fmt::format("results: {}, {}\n", json, csv);
   return ferro::cli::kExitOk;
 }

@@ -37,7 +37,6 @@ using LoadedTrack = analyses::LoadedTrack;
 /// Reads and validates a track model file; every input problem becomes one InputError.
 LoadedTrack LoadTrack(const std::string& path, const std::vector<std::string>& sets);
 
-
 /// check, track-static, export-ccx (track_commands.cpp).
 void AddTrackCommands(CLI::App& app, std::vector<Command>* commands);
 /// track-dynamic, track-modes, track-receptance (track_dynamics_commands.cpp).

@@ -37,7 +37,8 @@ std::unique_ptr<const ferro::analyses::LoadedContactCase> Load(const ContactOpti
   ferro::Diagnostics d;
   const std::vector<ferro::schema::Override> overrides = ferro::schema::ParseOverrideArguments(o.sets, &d);
   std::unique_ptr<const ferro::analyses::LoadedContactCase> loaded;
-  if (!d.has_errors()) loaded = ferro::analyses::LoadContactCaseFile(ferro::analyses::ModelSource::File(o.case_path), overrides, &d);
+  if (!d.has_errors())
+    loaded = ferro::analyses::LoadContactCaseFile(ferro::analyses::ModelSource::File(o.case_path), overrides, &d);
   ferro::cli::ReportDiagnostics(&d);
   return loaded;
 }
@@ -48,8 +49,8 @@ void Plot(const std::string& mode, const std::string& out_dir) {
 
 /* A wheel off its rail comes from the input (a sweep range beyond the profiles): exit code 2. */
 [[noreturn]] void RethrowAsInput(const ferro::contact::NoContactError& e, const ContactOptions& o, const char* key) {
-  throw ferro::InputError(fmt::format("{}: error: {}: {}; expected a range the wheel profiles can reach on these rails\n",
-                                      o.case_path, key, e.what()));
+  throw ferro::InputError(fmt::format(
+      "{}: error: {}: {}; expected a range the wheel profiles can reach on these rails\n", o.case_path, key, e.what()));
 }
 
 int RunContact(const ContactOptions& o) {
@@ -117,11 +118,12 @@ int RunProfile(const ProfileOptions& o) {
   const c::Profile p = c::Profile::Build(*points, po);
   ferro::analyses::MakeOutputDirectory(o.out_dir);
   const bool wheel = ro.kind == c::ProfileKind::kWheel;
-  std::cout << fmt::format("{} profile {} ({} format): {} points, y from {:.3f} to {:.3f} mm, z from {:.3f} to {:.3f} mm "
-                           "(frame P: y towards the field side, z up{})\n",
-                           wheel ? "wheel" : "rail", o.path, c::ToString(ro.format), points->y.size(), p.y_min() * 1e3,
-                           p.y_max() * 1e3, *std::min_element(points->z.begin(), points->z.end()) * 1e3, p.z_top() * 1e3,
-                           wheel ? ", z = -(radius increment)" : "");
+  std::cout << fmt::format(
+      "{} profile {} ({} format): {} points, y from {:.3f} to {:.3f} mm, z from {:.3f} to {:.3f} mm "
+      "(frame P: y towards the field side, z up{})\n",
+      wheel ? "wheel" : "rail", o.path, c::ToString(ro.format), points->y.size(), p.y_min() * 1e3, p.y_max() * 1e3,
+      *std::min_element(points->z.begin(), points->z.end()) * 1e3, p.z_top() * 1e3,
+      wheel ? ", z = -(radius increment)" : "");
   if (wheel) {
     double y_face = -1e9, z_min = 0.0;
     for (int k = 0; k <= 20000; ++k) {
@@ -129,9 +131,10 @@ int RunProfile(const ProfileOptions& o) {
       z_min = std::min(z_min, q.z);
       if (q.z <= -0.010 && q.y < 0.0) y_face = std::max(y_face, q.y);
     }
-    std::cout << fmt::format("  flange height {:.3f} mm below the tape circle; flange thickness {:.3f} mm (flange back "
-                             "at y = {:.3f} mm to the flange face 10 mm below the tape circle)\n",
-                             -z_min * 1e3, (y_face - p.y_min()) * 1e3, p.y_min() * 1e3);
+    std::cout << fmt::format(
+        "  flange height {:.3f} mm below the tape circle; flange thickness {:.3f} mm (flange back "
+        "at y = {:.3f} mm to the flange face 10 mm below the tape circle)\n",
+        -z_min * 1e3, (y_face - p.y_min()) * 1e3, p.y_min() * 1e3);
   } else {
     const double s_g = p.FirstCrossingOfHeight(p.z_top() - 0.014);
     if (s_g >= 0.0)
@@ -151,7 +154,8 @@ int RunProfile(const ProfileOptions& o) {
   std::ofstream(fs::path(o.out_dir) / "profile_spline.csv")
       << c::FormatProfileCsv(resampled, "The interpolating spline of " + o.path + " (2001 points, frame P)");
   if (!o.no_plots) Plot("profile", o.out_dir);
-  std::cout << fmt::format("results: {}/profile.csv, profile_spline.csv{}\n", o.out_dir, o.no_plots ? "" : ", profile.png");
+  std::cout << fmt::format("results: {}/profile.csv, profile_spline.csv{}\n", o.out_dir,
+                           o.no_plots ? "" : ", profile.png");
   return ferro::cli::kExitOk;
 }
 
@@ -178,7 +182,8 @@ void AddContactCommands(CLI::App& app, std::vector<Command>* commands) {
   contact->add_option("CASE", options->case_path, case_help)->required()->check(CLI::ExistingFile);
   contact->add_option("--out", options->out_dir, "Output directory (created if missing)")->required();
   contact->add_option("--set", options->sets, set_help);
-  contact->add_flag("--no-plots", options->no_plots, "Do not make the PNG plots (they need /usr/bin/python3 with matplotlib)");
+  contact->add_flag("--no-plots", options->no_plots,
+                    "Do not make the PNG plots (they need /usr/bin/python3 with matplotlib)");
   commands->push_back({contact, [options] { return RunContact(*options); }});
 
   auto* conicity = app.add_subcommand(
@@ -192,7 +197,8 @@ void AddContactCommands(CLI::App& app, std::vector<Command>* commands) {
   conicity->add_option("CASE", options->case_path, case_help)->required()->check(CLI::ExistingFile);
   conicity->add_option("--out", options->out_dir, "Output directory (created if missing)")->required();
   conicity->add_option("--set", options->sets, set_help);
-  conicity->add_flag("--no-plots", options->no_plots, "Do not make the PNG plots (they need /usr/bin/python3 with matplotlib)");
+  conicity->add_flag("--no-plots", options->no_plots,
+                     "Do not make the PNG plots (they need /usr/bin/python3 with matplotlib)");
   commands->push_back({conicity, [options] { return RunConicity(*options); }});
 
   auto popt = std::make_shared<ProfileOptions>();

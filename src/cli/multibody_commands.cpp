@@ -45,23 +45,27 @@ int RunMbs(const MbsOptions& o) {
   using Clock = std::chrono::steady_clock;
   const auto spec = LoadModel(o);
   ferro::analyses::MakeOutputDirectory(o.out_dir);
-  std::cout << "# Resolved configuration (defaults included) of " << o.model_path << "\n" << spec->resolved << std::flush;
+  std::cout << "# Resolved configuration (defaults included) of " << o.model_path << "\n"
+            << spec->resolved << std::flush;
   const auto start = Clock::now();
   auto last_print = start;
   const double t_end = spec->simulation.t_end;
   ferro::InstallInterruptHandlers();
-  const ferro::analyses::MbsRun run = ferro::analyses::RunMbs(spec.get(), o.out_dir, [&](const mb::OutputSample& s, double balance) {
-    const auto now = Clock::now();
-    const bool last = s.state->t >= t_end - 1e-12;
-    if (!o.quiet && (last || std::chrono::duration<double>(now - last_print).count() > 1.0 || s.state->t == 0.0)) {
-      last_print = now;
-      std::cout << fmt::format("t = {:9.4f} s ({:5.1f} %)  steps {:7d}  rhs {:8d}  energy-balance error {:+.3e} J  wall {:.2f} s\n",
-                               s.state->t, 100.0 * s.state->t / t_end, s.steps, s.rhs_evaluations, balance,
-                               std::chrono::duration<double>(now - start).count())
-                << std::flush;
-    }
-    return ferro::InterruptSignal() == 0;
-  });
+  const ferro::analyses::MbsRun run =
+      ferro::analyses::RunMbs(spec.get(), o.out_dir, [&](const mb::OutputSample& s, double balance) {
+        const auto now = Clock::now();
+        const bool last = s.state->t >= t_end - 1e-12;
+        if (!o.quiet && (last || std::chrono::duration<double>(now - last_print).count() > 1.0 || s.state->t == 0.0)) {
+          last_print = now;
+          std::cout << fmt::format(
+                           "t = {:9.4f} s ({:5.1f} %)  steps {:7d}  rhs {:8d}  energy-balance error {:+.3e} J  wall "
+                           "{:.2f} s\n",
+                           s.state->t, 100.0 * s.state->t / t_end, s.steps, s.rhs_evaluations, balance,
+                           std::chrono::duration<double>(now - start).count())
+                    << std::flush;
+        }
+        return ferro::InterruptSignal() == 0;
+      });
   if (run.static_solved) {
     const mb::StaticResult& r = run.static_result;
     std::cout << fmt::format("static equilibrium: {} after {} iterations, residual {:.3e} N ({:.3f} s)\n",
@@ -72,9 +76,10 @@ int RunMbs(const MbsOptions& o) {
   }
   if (!run.completed) {
     const int signal = ferro::InterruptSignal();
-    std::cerr << fmt::format("ferro: {} at t = {:.6g} s; the CSV files end there and summary.json says "
-                             "\"completed\": false\n",
-                             run.failure, run.t_end);
+    std::cerr << fmt::format(
+        "ferro: {} at t = {:.6g} s; the CSV files end there and summary.json says "
+        "\"completed\": false\n",
+        run.failure, run.t_end);
     return signal != 0 ? ferro::InterruptExitCode(signal) : ferro::cli::kExitRuntime;
   }
   std::cout << fmt::format("done: {} samples, {} right-hand-side evaluations, {:.3f} s wall\n", run.samples,

@@ -45,8 +45,8 @@ int RunTestZone(const TestZoneOptions& o) {
                            "estimate", "largest", "limit", "");
   for (const ferro::results::TestZoneQuantity& q : zone.quantities)
     std::cout << fmt::format("{:<26} {:>11.4g} {:>11.4g} {:>5.1f} {:>11.4g} {:>11.4g} {:>11}  {}\n", q.name,
-                             q.estimate.mean, q.estimate.std_dev, q.estimate.k, q.estimate.estimate,
-                             q.estimate.largest, q.has_limit ? fmt::format("{:.4g}", q.limit) : std::string("none"),
+                             q.estimate.mean, q.estimate.std_dev, q.estimate.k, q.estimate.estimate, q.estimate.largest,
+                             q.has_limit ? fmt::format("{:.4g}", q.limit) : std::string("none"),
                              q.has_limit ? (q.pass ? "pass" : "FAIL") : "");
   std::cout << fmt::format("all estimates within their limits: {}\nresults: {}/test_zone.json, {}/test_zone.csv\n",
                            zone.all_pass ? "pass" : "FAIL", o.out_dir, o.out_dir);
@@ -65,7 +65,9 @@ void AddReportCommands(CLI::App& app, std::vector<Command>* commands) {
       "model the run's outcome, the hunting verdicts, the EN 14363 values (Y/Q, ΣY, Q, ΔQ/Q, ÿ*, z̈*) with their\n"
       "limits and pass/fail, the EN 12299 comfort at the floor points (N_MV, Cc, Wz; short records flagged), the\n"
       "plots (made first by scripts/plot_run.py, embedded in the page) and the resolved run file.");
-  report->add_option("DIR", o->dir, "Output folder of `ferro run --out DIR`")->required()->check(CLI::ExistingDirectory);
+  report->add_option("DIR", o->dir, "Output folder of `ferro run --out DIR`")
+      ->required()
+      ->check(CLI::ExistingDirectory);
   report->add_flag("--no-plots", o->no_plots, "Do not (re)make the PNG plots; embed those already in DIR");
   commands->push_back({report, [o] { return RunReport(*o); }});
 

@@ -126,27 +126,28 @@ void PrintSummary(const std::string& label, const std::string& summary_json) {
     return std::isfinite(v) ? fmt::format("{:.{}f}", v, digits) : std::string("n/a");
   };
   for (const auto& [name, m] : j["wheelsets"].items()) {
-    std::cout << fmt::format("  {:<28} hunting {:<18} {}  f {} Hz  λ {} m  amplitude {:.3f} → {:.3f} mm\n",
-                             name, m["verdict"].get<std::string>(), VerdictRate(m), fixed(Num(m, "frequency_hz"), 2),
+    std::cout << fmt::format("  {:<28} hunting {:<18} {}  f {} Hz  λ {} m  amplitude {:.3f} → {:.3f} mm\n", name,
+                             m["verdict"].get<std::string>(), VerdictRate(m), fixed(Num(m, "frequency_hz"), 2),
                              fixed(Num(m, "wavelength_m"), 1), 1e3 * Num(m, "amplitude_start_m"),
                              1e3 * Num(m, "amplitude_end_m"));
     if (m.contains("curving_offset_removed") && m["curving_offset_removed"].is_boolean() &&
         m["curving_offset_removed"].get<bool>())
-      std::cout << fmt::format("    curving offset removed: quasi-static max {:.3f} mm, {:.3f} mm at the end; the verdict "
-                               "is of the oscillation about it\n",
-                               1e3 * Num(m, "quasi_static_max_abs_m"), 1e3 * Num(m, "quasi_static_end_m"));
+      std::cout << fmt::format(
+          "    curving offset removed: quasi-static max {:.3f} mm, {:.3f} mm at the end; the verdict "
+          "is of the oscillation about it\n",
+          1e3 * Num(m, "quasi_static_max_abs_m"), 1e3 * Num(m, "quasi_static_end_m"));
     if (m.contains("note") && m["note"].is_string()) std::cout << "    note: " << m["note"].get<std::string>() << "\n";
   }
   const nlohmann::json checks = j.contains("checks") ? j["checks"] : nlohmann::json::object();
   const auto check = [&](const char* key) { return checks.contains(key) ? checks[key] : nlohmann::json::object(); };
   const nlohmann::json yq = check("Y_over_Q_Nadal"), dq = check("wheel_unloading"),
                        sy = check("track_shift_force_Prudhomme");
-  std::cout << fmt::format("  max Y/Q {}{} (Nadal limit 0.8: {}), max |ΣY| {} kN{} "
-                           "(limit 10 kN + P/3 = {} kN: {}), max ΔQ/Q unloading {}{} (limit 0.6: {})\n",
-                           fixed(Num(j, "max_Y_over_Q"), 3), Where(yq, "wheel"), PassText(yq),
-                           fixed(1e-3 * Num(sy, "max_N"), 1), Where(sy, "axle"), fixed(1e-3 * Num(sy, "limit_N"), 1),
-                           PassText(sy), fixed(Num(j, "max_wheel_unloading_dQ_over_Q"), 3), Where(dq, "wheel"),
-                           PassText(dq));
+  std::cout << fmt::format(
+      "  max Y/Q {}{} (Nadal limit 0.8: {}), max |ΣY| {} kN{} "
+      "(limit 10 kN + P/3 = {} kN: {}), max ΔQ/Q unloading {}{} (limit 0.6: {})\n",
+      fixed(Num(j, "max_Y_over_Q"), 3), Where(yq, "wheel"), PassText(yq), fixed(1e-3 * Num(sy, "max_N"), 1),
+      Where(sy, "axle"), fixed(1e-3 * Num(sy, "limit_N"), 1), PassText(sy),
+      fixed(Num(j, "max_wheel_unloading_dQ_over_Q"), 3), Where(dq, "wheel"), PassText(dq));
   std::cout << fmt::format("  carbody |a_y| {:.3f} m/s², |a_z| {:.3f} m/s²\n",
                            Num(j, "max_abs_carbody_lateral_acceleration"),
                            Num(j, "max_abs_carbody_vertical_acceleration"));
@@ -161,9 +162,10 @@ void PrintSummary(const std::string& label, const std::string& summary_json) {
         sum_y_limit = Num(a["sum_Y_2m_N"], "limit");
       }
     }
-    std::cout << fmt::format("  EN 14363 (20 Hz, 2 m means): max (Y/Q)_2m {:.3f}, max (ΣY)_2m {:.2f} kN (limit {:.1f} kN); "
-                             "all checks: {}\n",
-                             y_q, 1e-3 * sum_y, 1e-3 * sum_y_limit, en["all_pass"] == true ? "pass" : "FAIL");
+    std::cout << fmt::format(
+        "  EN 14363 (20 Hz, 2 m means): max (Y/Q)_2m {:.3f}, max (ΣY)_2m {:.2f} kN (limit {:.1f} kN); "
+        "all checks: {}\n",
+        y_q, 1e-3 * sum_y, 1e-3 * sum_y_limit, en["all_pass"] == true ? "pass" : "FAIL");
     if (en.contains("stability") && en["stability"]["axles"].is_object()) {
       // The instability criterion: the axle closest to its limit, for ΣY and for ÿ+.
       std::string line;
@@ -184,20 +186,24 @@ void PrintSummary(const std::string& label, const std::string& summary_json) {
     }
     if (en.contains("contact_chatter") && !en["contact_chatter"]["wheels"].empty()) {
       std::string list;
-      for (const auto& name : en["contact_chatter"]["wheels"]) list += (list.empty() ? "" : ", ") + name.get<std::string>();
-      std::cout << fmt::format("  warning: the contact of {} chatters (wheel load changing faster than {:.0f} Q0/s "
-                               "r.m.s.): the unfiltered maxima above are not physical there (summary.json "
-                               "en14363.notes)\n",
-                               list, Num(en["contact_chatter"], "threshold_Q0_per_s"));
+      for (const auto& name : en["contact_chatter"]["wheels"])
+        list += (list.empty() ? "" : ", ") + name.get<std::string>();
+      std::cout << fmt::format(
+          "  warning: the contact of {} chatters (wheel load changing faster than {:.0f} Q0/s "
+          "r.m.s.): the unfiltered maxima above are not physical there (summary.json "
+          "en14363.notes)\n",
+          list, Num(en["contact_chatter"], "threshold_Q0_per_s"));
     }
   }
   if (j.contains("track_loading") && j["track_loading"].is_object()) {
     const nlohmann::json& t = j["track_loading"];
-    std::string line = fmt::format("  track loading: dynamic factor Qmax/Q0 {:.2f}", Num(t, "max_dynamic_factor_Qmax_over_Q0"));
+    std::string line =
+        fmt::format("  track loading: dynamic factor Qmax/Q0 {:.2f}", Num(t, "max_dynamic_factor_Qmax_over_Q0"));
     if (t["max_pad_vertical_N"].is_number())
-      line += fmt::format(", rail deflection max {:.2f} mm, rail-seat load max {:.1f} kN, sleeper foundation max {:.1f} kN",
-                          1e3 * Num(t, "max_rail_deflection_m"), 1e-3 * Num(t, "max_pad_vertical_N"),
-                          1e-3 * Num(t, "max_sleeper_foundation_N"));
+      line +=
+          fmt::format(", rail deflection max {:.2f} mm, rail-seat load max {:.1f} kN, sleeper foundation max {:.1f} kN",
+                      1e3 * Num(t, "max_rail_deflection_m"), 1e-3 * Num(t, "max_pad_vertical_N"),
+                      1e-3 * Num(t, "max_sleeper_foundation_N"));
     std::cout << line << "\n";
   }
   if (j.contains("curving") && j["curving"]["evaluated"] == true) {
@@ -210,21 +216,22 @@ void PrintSummary(const std::string& label, const std::string& summary_json) {
       flange = std::max(flange, Num(w, "flange_contact_share"));
     }
     const nlohmann::json& b = c["balance"];
-    std::cout << fmt::format("  curving on R = {:.0f} m ({:.1f} m of arc): leading wheelset y {:.2f} mm, angle of attack "
-                             "{:.2f} mrad; max |Y_qst| {:.2f} kN; flange contact {:.0f} % of the time; ΣY {:.2f} kN "
-                             "(balance {:.2f} kN)\n",
-                             Num(c, "radius_m"), Num(c["section"], "length_m"), 1e3 * Num(lead, "lateral_shift_m"),
-                             1e3 * Num(lead, "angle_of_attack_rad"), 1e-3 * y_max, 100.0 * flange,
-                             1e-3 * Num(b, "sum_Y_qst_N"), 1e-3 * Num(b, "expected_sum_Y_N"));
+    std::cout << fmt::format(
+        "  curving on R = {:.0f} m ({:.1f} m of arc): leading wheelset y {:.2f} mm, angle of attack "
+        "{:.2f} mrad; max |Y_qst| {:.2f} kN; flange contact {:.0f} % of the time; ΣY {:.2f} kN "
+        "(balance {:.2f} kN)\n",
+        Num(c, "radius_m"), Num(c["section"], "length_m"), 1e3 * Num(lead, "lateral_shift_m"),
+        1e3 * Num(lead, "angle_of_attack_rad"), 1e-3 * y_max, 100.0 * flange, 1e-3 * Num(b, "sum_Y_qst_N"),
+        1e-3 * Num(b, "expected_sum_Y_N"));
   }
   if (j.contains("en12299") && j["en12299"].contains("points")) {
     const nlohmann::json& ride = j["en12299"];
-    std::cout << fmt::format("  EN 12299: max N_MV {:.3f} at the floor {}{}\n", Num(ride, "max_n_mv"),
-                             ride["max_n_mv_point"].get<std::string>(),
-                             ride["short_record"] == true
-                                 ? fmt::format(" (from {:.0f} s: N_MV needs 5 min; an indication only)",
-                                               Num(ride, "duration_s"))
-                                 : "");
+    std::cout << fmt::format(
+        "  EN 12299: max N_MV {:.3f} at the floor {}{}\n", Num(ride, "max_n_mv"),
+        ride["max_n_mv_point"].get<std::string>(),
+        ride["short_record"] == true
+            ? fmt::format(" (from {:.0f} s: N_MV needs 5 min; an indication only)", Num(ride, "duration_s"))
+            : "");
   }
 }
 
@@ -257,10 +264,11 @@ int RunRun(const RunOptions& o) {
   if (!o.no_plots) {
     ferro::results::RunPlotScript({"plot_run.py", {o.out_dir}, "the CSV, JSON and VTK results are complete"});
   }
-  std::cout << fmt::format("results: {}/{{flexible,rigid}}/ wheelsets.csv, wheels.csv, axles.csv, carbody.csv, "
-                           "rails.csv, floor_*.csv, en14363_*.csv, comfort/, summary.json, vehicle/{}; one HTML "
-                           "page: ferro report {}\n",
-                           o.out_dir, o.no_plots ? "" : "; plots: " + o.out_dir + "/*.png", o.out_dir);
+  std::cout << fmt::format(
+      "results: {}/{{flexible,rigid}}/ wheelsets.csv, wheels.csv, axles.csv, carbody.csv, "
+      "rails.csv, floor_*.csv, en14363_*.csv, comfort/, summary.json, vehicle/{}; one HTML "
+      "page: ferro report {}\n",
+      o.out_dir, o.no_plots ? "" : "; plots: " + o.out_dir + "/*.png", o.out_dir);
   return all_ok ? ferro::cli::kExitOk : ferro::cli::kExitRuntime;
 }
 
@@ -312,10 +320,10 @@ int RunCriticalSpeed(const RunOptions& o) {
   if (!stopped.empty() && ferro::InterruptSignal() != 0)
     return StudyInterrupted(stopped, o.out_dir, "critical_speed.csv, critical_speed.json");
   for (const auto& [label, s] : searches)
-    std::cout << fmt::format("{}: critical speed {}\n", label,
-                             s.found() ? fmt::format("{:.1f} km/h (stable at {:.1f} km/h)", 3.6 * s.critical_speed(),
-                                                     3.6 * s.highest_stable)
-                                       : ferro::results::CriticalSpeedNote(s));
+    std::cout << fmt::format(
+        "{}: critical speed {}\n", label,
+        s.found() ? fmt::format("{:.1f} km/h (stable at {:.1f} km/h)", 3.6 * s.critical_speed(), 3.6 * s.highest_stable)
+                  : ferro::results::CriticalSpeedNote(s));
   if (!o.no_plots) PlotSweep("plot_critical_speed.py", o.out_dir);
   return ferro::cli::kExitOk;
 }

@@ -35,8 +35,8 @@ int RunStudy(const std::vector<std::string>& args) {
   argv.push_back(nullptr);
   std::cout << std::flush;
   execv(argv[0], argv.data());
-  std::cerr << "ferro: error: cannot start " << ferro::results::kPythonInterpreter << " -m ferro.study (" << std::strerror(errno)
-            << "); run scripts/setup.sh, which installs the Python module\n";
+  std::cerr << "ferro: error: cannot start " << ferro::results::kPythonInterpreter << " -m ferro.study ("
+            << std::strerror(errno) << "); run scripts/setup.sh, which installs the Python module\n";
   return ferro::cli::kExitRuntime;
 }
 

@@ -41,8 +41,8 @@ struct TrackOptions {
 };
 
 using ferro::analyses::BuildTrackModel;
-using ferro::cli::LoadTrack;
 using ferro::cli::LoadedTrack;
+using ferro::cli::LoadTrack;
 
 /* `ferro check` on a multibody model, contact case or run file: read it (and the files it names),
    build what it describes, print the resolved file. */
@@ -56,8 +56,8 @@ int CheckOtherKind(ferro::io::ModelFileKind kind, const std::string& model_path,
       const ferro::io::MbsSpec spec = ferro::io::LoadMbsModel(model_path, overrides, &d);
       ferro::cli::ReportDiagnostics(&d);
       resolved = spec.resolved;
-      summary = fmt::format("{} bodies, {} joints, {} force elements", spec.model.bodies.size(), spec.model.joints.size(),
-                            spec.model.elements.size());
+      summary = fmt::format("{} bodies, {} joints, {} force elements", spec.model.bodies.size(),
+                            spec.model.joints.size(), spec.model.elements.size());
       break;
     }
     case ferro::io::ModelFileKind::kContactCase: {
@@ -111,15 +111,16 @@ int RunTrackStatic(const std::string& model_path, const std::string& out_dir, co
   std::cout << fmt::format("factorisation {:.3f} s, solve {:.3f} s, relative residual {:.2e}\n",
                            solution.timings.analyse + solution.timings.factorise, solution.timings.solve,
                            solution.residual_norm);
-  std::cout << fmt::format("largest downward displacement: rail right {:.4f} mm, rail left {:.4f} mm, sleepers {:.4f} mm\n",
-                           -1e3 * solution.max_down_rail_right.uz, -1e3 * solution.max_down_rail_left.uz,
-                           -1e3 * solution.max_down_sleepers.uz);
+  std::cout << fmt::format(
+      "largest downward displacement: rail right {:.4f} mm, rail left {:.4f} mm, sleepers {:.4f} mm\n",
+      -1e3 * solution.max_down_rail_right.uz, -1e3 * solution.max_down_rail_left.uz,
+      -1e3 * solution.max_down_sleepers.uz);
   if (solution.loads_only.has_value()) {
     const auto& lo = *solution.loads_only;
-    std::cout << fmt::format("  of which the loads alone (no self-weight): rail right {:.4f} mm, rail left {:.4f} mm, "
-                             "sleepers {:.4f} mm\n",
-                             -1e3 * lo.max_down_rail_right.uz, -1e3 * lo.max_down_rail_left.uz,
-                             -1e3 * lo.max_down_sleepers.uz);
+    std::cout << fmt::format(
+        "  of which the loads alone (no self-weight): rail right {:.4f} mm, rail left {:.4f} mm, "
+        "sleepers {:.4f} mm\n",
+        -1e3 * lo.max_down_rail_right.uz, -1e3 * lo.max_down_rail_left.uz, -1e3 * lo.max_down_sleepers.uz);
   }
   for (const auto& p : solution.loaded_points) {
     const auto& d = p.displacement_W;
@@ -129,8 +130,8 @@ int RunTrackStatic(const std::string& model_path, const std::string& out_dir, co
   if (plots) {
     ferro::results::RunPlotScript({"plot_track_static.py", {out_dir}, "the CSV, JSON and VTK results are complete"});
   }
-  std::cout << fmt::format("results: {}/summary.json, nodes.csv, track_undeformed.vtk, track_deformed.vtk{}\n",
-                           out_dir, plots ? ", *.png" : "");
+  std::cout << fmt::format("results: {}/summary.json, nodes.csv, track_undeformed.vtk, track_deformed.vtk{}\n", out_dir,
+                           plots ? ", *.png" : "");
   return kExitOk;
 }
 
@@ -174,14 +175,15 @@ void AddTrackCommands(CLI::App& app, std::vector<Command>* commands) {
   stat->add_option("MODEL", options->model_path, "Track model file (YAML)")->required()->check(CLI::ExistingFile);
   stat->add_option("--out", options->out_dir, "Output directory (created if missing)")->required();
   stat->add_option("--set", options->sets, set_help);
-  stat->add_flag("--no-plots", options->no_plots, "Do not make the PNG plots (they need /usr/bin/python3 with matplotlib)");
-  commands->push_back({stat, [options] {
-                         return RunTrackStatic(options->model_path, options->out_dir, options->sets, !options->no_plots);
-                       }});
+  stat->add_flag("--no-plots", options->no_plots,
+                 "Do not make the PNG plots (they need /usr/bin/python3 with matplotlib)");
+  commands->push_back(
+      {stat,
+       [options] { return RunTrackStatic(options->model_path, options->out_dir, options->sets, !options->no_plots); }});
 
-  auto* ccx = app.add_subcommand(
-      "export-ccx",
-      "Write the CalculiX (ccx) input deck of a track model's static analysis, DIR/track.inp, for an independent check");
+  auto* ccx = app.add_subcommand("export-ccx",
+                                 "Write the CalculiX (ccx) input deck of a track model's static analysis, "
+                                 "DIR/track.inp, for an independent check");
   ccx->add_option("MODEL", options->model_path, "Track model file (YAML)")->required()->check(CLI::ExistingFile);
   ccx->add_option("--out", options->out_dir, "Output directory (created if missing)")->required();
   ccx->add_option("--set", options->sets, set_help);

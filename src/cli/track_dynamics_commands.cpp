@@ -49,7 +49,9 @@ using ferro::cli::LoadTrack;
 void PrepareOut(const std::string& dir, const Loaded& loaded) {
   std::error_code ec;
   fs::create_directories(dir, ec);
-  if (ec) throw ferro::InputError(fmt::format("--out: error: cannot create the output directory '{}': {}\n", dir, ec.message()));
+  if (ec)
+    throw ferro::InputError(
+        fmt::format("--out: error: cannot create the output directory '{}': {}\n", dir, ec.message()));
   std::ofstream((fs::path(dir) / "resolved_model.yaml").string()) << loaded.resolved;
   std::cout << "# Resolved model (defaults included)\n" << loaded.resolved << "\n";
 }
@@ -88,7 +90,8 @@ class Progress {
 
 int RunTrackDynamic(const Options& o) {
   const Loaded loaded = LoadTrack(o.model_path, o.sets);
-  if (loaded.spec.dynamic_analysis.present) std::cout << "# Resolved model (defaults included)\n" << loaded.resolved << "\n";
+  if (loaded.spec.dynamic_analysis.present)
+    std::cout << "# Resolved model (defaults included)\n" << loaded.resolved << "\n";
   const auto& dyn = loaded.spec.dynamic_analysis;
   Progress progress(!o.no_progress);
   const auto start = Clock::now();
@@ -99,10 +102,11 @@ int RunTrackDynamic(const Options& o) {
         const auto& c = setup.dynamics->integrator().coefficients();
         std::cout << fmt::format("mesh and assembly: {} nodes, {} DOFs ({:.2f} s)\n", setup.num_nodes, setup.num_dofs,
                                  setup.build_seconds);
-        std::cout << fmt::format("initial static state and K_eff factorisation: {:.2f} s; beta = {}, gamma = {}, "
-                                 "alpha_m = {}, alpha_f = {}; {} steps of {} s\n",
-                                 setup.initialise_seconds, c.beta, c.gamma, c.alpha_m, c.alpha_f,
-                                 setup.dynamics->num_steps(), dyn.integrator.time_step);
+        std::cout << fmt::format(
+            "initial static state and K_eff factorisation: {:.2f} s; beta = {}, gamma = {}, "
+            "alpha_m = {}, alpha_f = {}; {} steps of {} s\n",
+            setup.initialise_seconds, c.beta, c.gamma, c.alpha_m, c.alpha_f, setup.dynamics->num_steps(),
+            dyn.integrator.time_step);
       },
       [&](long i, long n, double t) {
         // The wall time per step here includes the output; the summary's excludes it.
@@ -112,14 +116,16 @@ int RunTrackDynamic(const Options& o) {
       });
   if (!run.completed) {
     const int signal = ferro::InterruptSignal();
-    std::cerr << fmt::format("\nferro: {} (t = {} s); {}/history.csv ends there and summary.json says "
-                             "\"completed\": false\n",
-                             run.failure, run.t_end, o.out_dir);
+    std::cerr << fmt::format(
+        "\nferro: {} (t = {} s); {}/history.csv ends there and summary.json says "
+        "\"completed\": false\n",
+        run.failure, run.t_end, o.out_dir);
     return signal != 0 ? ferro::InterruptExitCode(signal) : ferro::cli::kExitRuntime;
   }
-  std::cout << fmt::format("done: {} steps, {:.3f} ms per step (integration only), {:.2f} iterations and {:.2f} solves "
-                           "per step on average (max {} iterations)\n",
-                           run.steps, run.step_ms_mean, run.iterations_mean, run.solves_mean, run.iterations_max);
+  std::cout << fmt::format(
+      "done: {} steps, {:.3f} ms per step (integration only), {:.2f} iterations and {:.2f} solves "
+      "per step on average (max {} iterations)\n",
+      run.steps, run.step_ms_mean, run.iterations_mean, run.solves_mean, run.iterations_max);
   Plot(!o.no_plots, "plot_track_dynamic.py", o.out_dir);
   std::cout << fmt::format("results: {}/history.csv, summary.json, resolved_model.yaml{}{}\n", o.out_dir,
                            run.vtk_frames > 0 ? ", track.pvd + vtk/*.vtk" : "", o.no_plots ? "" : ", *.png");
@@ -144,7 +150,8 @@ int RunTrackModes(const Options& o) {
   std::cout << fmt::format("{} DOFs: computing the {} modes nearest {} Hz (Lanczos, shift-invert)...\n",
                            model.mesh().num_dofs(), ms.num_modes, ms.shift_hz);
   const auto modes = ferro::track::CalcModes(model.system().K, model.system().M, ms.num_modes, ms.shift_hz);
-  std::cout << fmt::format("{} modes in {:.2f} s\n", ms.num_modes, std::chrono::duration<double>(Clock::now() - t0).count());
+  std::cout << fmt::format("{} modes in {:.2f} s\n", ms.num_modes,
+                           std::chrono::duration<double>(Clock::now() - t0).count());
   ferro::results::WriteModesCsv(model, modes, (fs::path(o.out_dir) / "modes.csv").string());
   for (int i = 0; i < modes.frequencies_hz.size(); ++i) {
     const auto ch = ferro::track::ClassifyMode(model, modes.shapes.col(i));
@@ -157,7 +164,8 @@ int RunTrackModes(const Options& o) {
     for (int k = 0; k < phi.size(); ++k)
       if (k % 6 < 3) umax = std::max(umax, std::abs(phi[k]));
     if (umax > 0) phi *= 1.0 / umax;  // largest translation 1 m, drawn at scale 0.1
-    ferro::results::WriteTrackVtk(model, phi, 0.1, (fs::path(o.out_dir) / fmt::format("vtk/mode_{:03d}.vtk", i + 1)).string());
+    ferro::results::WriteTrackVtk(model, phi, 0.1,
+                                  (fs::path(o.out_dir) / fmt::format("vtk/mode_{:03d}.vtk", i + 1)).string());
   }
   Plot(!o.no_plots, "plot_track_modes.py", o.out_dir);
   std::cout << fmt::format("results: {}/modes.csv, vtk/mode_*.vtk{}\n", o.out_dir, o.no_plots ? "" : ", modes.png");
@@ -176,12 +184,13 @@ int RunTrackReceptance(const Options& o) {
     progress.Update(done, total, fmt::format("frequency {}/{}", done, total), done == total);
   });
   ferro::results::WriteReceptance(r, o.out_dir);
-  std::cout << fmt::format("points: above the sleeper at s = {} m, mid-span at s = {} m; pinned-pinned formula "
-                           "f_pp = {:.1f} Hz\n",
-                           r.sleeper_s, r.mid_span_s, r.pinned_pinned_hz);
+  std::cout << fmt::format(
+      "points: above the sleeper at s = {} m, mid-span at s = {} m; pinned-pinned formula "
+      "f_pp = {:.1f} Hz\n",
+      r.sleeper_s, r.mid_span_s, r.pinned_pinned_hz);
   for (const auto& res : r.resonances)
-    std::cout << fmt::format("  peak {:24s} {:9.2f} Hz |H| = {:.3e} m/N  {}\n", res.curve, res.frequency_hz, res.magnitude,
-                             res.feature);
+    std::cout << fmt::format("  peak {:24s} {:9.2f} Hz |H| = {:.3e} m/N  {}\n", res.curve, res.frequency_hz,
+                             res.magnitude, res.feature);
   Plot(!o.no_plots, "plot_track_modes.py", o.out_dir);
   std::cout << fmt::format("results: {}/receptance.csv, resonances.csv, receptance.json{}\n", o.out_dir,
                            o.no_plots ? "" : ", receptance.png");
@@ -201,7 +210,8 @@ void AddTrackDynamicsCommands(CLI::App& app, std::vector<Command>* commands) {
     sub->add_option("MODEL", options->model_path, "Track model file (YAML)")->required()->check(CLI::ExistingFile);
     sub->add_option("--out", options->out_dir, "Output directory (created if missing)")->required();
     sub->add_option("--set", options->sets, set_help);
-    sub->add_flag("--no-plots", options->no_plots, "Do not make the PNG plots (they need /usr/bin/python3 with matplotlib)");
+    sub->add_flag("--no-plots", options->no_plots,
+                  "Do not make the PNG plots (they need /usr/bin/python3 with matplotlib)");
   };
   auto* dyn = app.add_subcommand(
       "track-dynamic",

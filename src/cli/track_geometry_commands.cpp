@@ -168,10 +168,11 @@ int RunTrackGeometry(const GeometryOptions& o) {
       twist = (height_difference(s) - height_difference(s - kTwistBase)) / kTwistBase;
       if (std::abs(twist) > std::abs(twist_max)) twist_max = twist, twist_at = s;
     }
-    g << fmt::format("{:.6f},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9f},{:.9f},{:.9f},{:.9f},"
-                     "{:.9f},{:.9f},{:.9e}\n",
-                     s, curvature, heading, cant, rail_distance, grade, irr.vertical_profile, irr.alignment,
-                     irr.cross_level, irr.gauge, xr.x(), xr.y(), xr.z(), xl.x(), xl.y(), xl.z(), twist);
+    g << fmt::format(
+        "{:.6f},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9f},{:.9f},{:.9f},{:.9f},"
+        "{:.9f},{:.9f},{:.9e}\n",
+        s, curvature, heading, cant, rail_distance, grade, irr.vertical_profile, irr.alignment, irr.cross_level,
+        irr.gauge, xr.x(), xr.y(), xr.z(), xl.x(), xl.y(), xl.z(), twist);
     comp[0].push_back(irr.vertical_profile);
     comp[1].push_back(irr.alignment);
     comp[2].push_back(irr.cross_level);
@@ -206,12 +207,13 @@ int RunTrackGeometry(const GeometryOptions& o) {
       const auto est = m > 0 ? ferro::track::EstimatePsdWelch(x, syn.sample_spacing, m) : ferro::track::PsdEstimate{};
       for (size_t j = 0; j < est.omega.size(); ++j) {
         const double w = est.omega[j];
-        const double target = syn.scale * syn.scale * ferro::track::IrregularityPsd(syn.spectrum, syn.fra_class, component, w);
+        const double target =
+            syn.scale * syn.scale * ferro::track::IrregularityPsd(syn.spectrum, syn.fra_class, component, w);
         p << fmt::format("{},{},{:.9e},{:.9e},{:.9e},{}\n", i, ferro::track::ComponentName(component), w, est.psd[j],
                          target, (w >= w0 && w <= w1) ? 1 : 0);
       }
-      const double variance =
-          syn.scale * syn.scale * ferro::track::IrregularityBandVariance(syn.spectrum, syn.fra_class, component, w0, w1);
+      const double variance = syn.scale * syn.scale *
+                              ferro::track::IrregularityBandVariance(syn.spectrum, syn.fra_class, component, w0, w1);
       const Stats st = Statistics(x);
       // EN 13848-1 bands: σ of the spectrum (scale²·∫S over the band ∩ the spec's band) and of
       // this realisation band-passed (DFT, bins outside the band zeroed), mm.
@@ -234,7 +236,8 @@ int RunTrackGeometry(const GeometryOptions& o) {
   if (!p) throw ferro::Error("cannot write psd.csv");
 
   // 3. The mesh (node positions as the preprocessor built them).
-  ferro::results::WriteTrackVtk(model, ferro::VecX::Zero(model.mesh().num_dofs()), 0.0, (out / "track_mesh.vtk").string());
+  ferro::results::WriteTrackVtk(model, ferro::VecX::Zero(model.mesh().num_dofs()), 0.0,
+                                (out / "track_mesh.vtk").string());
   const auto t_end = Clock::now();
 
   // 4. summary.json.
@@ -249,56 +252,57 @@ int RunTrackGeometry(const GeometryOptions& o) {
                             {"sigma_D1_mm", 1e3 * tr::BandPassSigma(comp[c], ds, tr::kBandD1Min, tr::kBandD1Max)},
                             {"sigma_D2_mm", 1e3 * tr::BandPassSigma(comp[c], ds, tr::kBandD2Min, tr::kBandD2Max)}};
   }
-  nlohmann::json j = {
-      {"model", {{"file", o.model_path}, {"name", spec.name}, {"length", length}}},
-      {"geometry",
-       {{"samples", rows},
-        {"spacing", ds},
-        {"curvature_min", k_min},
-        {"curvature_max", k_max},
-        {"cant_min", cant_min},
-        {"cant_max", cant_max},
-        {"rail_distance_min", d_min},
-        {"rail_distance_max", d_max},
-        {"twist_3m_max_abs", std::abs(twist_max)},
-        {"twist_3m_max_at", twist_at}}},
-      {"irregularities",
-       {{"present", !field.empty()},
-        {"grid_spacing", field.grid_spacing()},
-        {"taper_length", spec.irregularities.taper_length},
-        {"measured_records", spec.irregularities.measured.size()},
-        {"components_on_track", components},
-        {"synthetic", synthetic}}},
-      {"units", "SI: m, rad, 1/m; PSD in m^2/(rad/m), one-sided, omega in rad/m"},
-      {"timings", {{"build", std::chrono::duration<double>(t_build - t0).count()},
-                   {"write", std::chrono::duration<double>(t_end - t_build).count()}}},
-      {"files", {"geometry.csv", "psd.csv", "track_mesh.vtk", "summary.json"}},
-      {"resolved_model", loaded.resolved}};
+  nlohmann::json j = {{"model", {{"file", o.model_path}, {"name", spec.name}, {"length", length}}},
+                      {"geometry",
+                       {{"samples", rows},
+                        {"spacing", ds},
+                        {"curvature_min", k_min},
+                        {"curvature_max", k_max},
+                        {"cant_min", cant_min},
+                        {"cant_max", cant_max},
+                        {"rail_distance_min", d_min},
+                        {"rail_distance_max", d_max},
+                        {"twist_3m_max_abs", std::abs(twist_max)},
+                        {"twist_3m_max_at", twist_at}}},
+                      {"irregularities",
+                       {{"present", !field.empty()},
+                        {"grid_spacing", field.grid_spacing()},
+                        {"taper_length", spec.irregularities.taper_length},
+                        {"measured_records", spec.irregularities.measured.size()},
+                        {"components_on_track", components},
+                        {"synthetic", synthetic}}},
+                      {"units", "SI: m, rad, 1/m; PSD in m^2/(rad/m), one-sided, omega in rad/m"},
+                      {"timings",
+                       {{"build", std::chrono::duration<double>(t_build - t0).count()},
+                        {"write", std::chrono::duration<double>(t_end - t_build).count()}}},
+                      {"files", {"geometry.csv", "psd.csv", "track_mesh.vtk", "summary.json"}},
+                      {"resolved_model", loaded.resolved}};
   std::ofstream js = OpenOutput(out / "summary.json");
   js << j.dump(2) << '\n';
   js.close();
   if (!js) throw ferro::Error("cannot write summary.json");
 
-  std::cout << fmt::format("track {} m, {} rows every {:.4g} m; curvature [{:.4g}, {:.4g}] 1/m, cant [{:.4g}, {:.4g}] m\n",
-                           length, rows, ds, k_min, k_max, cant_min, cant_max);
+  std::cout << fmt::format(
+      "track {} m, {} rows every {:.4g} m; curvature [{:.4g}, {:.4g}] 1/m, cant [{:.4g}, {:.4g}] m\n", length, rows, ds,
+      k_min, k_max, cant_min, cant_max);
   for (int c = 0; c < 4; ++c) {
     const Stats st = Statistics(comp[c]);
     const auto& jc = components[names[c]];
     if (st.max_abs > 0.0)
-      std::cout << fmt::format("  {}: RMS {:.3f} mm, max |.| {:.3f} mm, σ_D1 (3–25 m) {:.3f} mm, "
-                               "σ_D2 (25–70 m) {:.3f} mm\n",
-                               names[c], 1e3 * st.rms, 1e3 * st.max_abs, jc["sigma_D1_mm"].get<double>(),
-                               jc["sigma_D2_mm"].get<double>());
+      std::cout << fmt::format(
+          "  {}: RMS {:.3f} mm, max |.| {:.3f} mm, σ_D1 (3–25 m) {:.3f} mm, "
+          "σ_D2 (25–70 m) {:.3f} mm\n",
+          names[c], 1e3 * st.rms, 1e3 * st.max_abs, jc["sigma_D1_mm"].get<double>(), jc["sigma_D2_mm"].get<double>());
   }
   for (const auto& s : synthetic)
     for (const auto& c : s["components"])
-      std::cout << fmt::format("  synthetic[{}] {} {}: RMS {:.3f} mm (target sqrt(∫S dΩ) {:.3f} mm); σ_D1 {:.3f} mm "
-                               "(spectrum {:.3f} mm), σ_D2 {:.3f} mm (spectrum {:.3f} mm)\n",
-                               s["source"].get<size_t>(), s["spectrum"].get<std::string>(),
-                               c["component"].get<std::string>(), 1e3 * c["rms"].get<double>(),
-                               1e3 * c["rms_target"].get<double>(), c["sigma_D1_mm"]["realised"].get<double>(),
-                               c["sigma_D1_mm"]["spectral"].get<double>(), c["sigma_D2_mm"]["realised"].get<double>(),
-                               c["sigma_D2_mm"]["spectral"].get<double>());
+      std::cout << fmt::format(
+          "  synthetic[{}] {} {}: RMS {:.3f} mm (target sqrt(∫S dΩ) {:.3f} mm); σ_D1 {:.3f} mm "
+          "(spectrum {:.3f} mm), σ_D2 {:.3f} mm (spectrum {:.3f} mm)\n",
+          s["source"].get<size_t>(), s["spectrum"].get<std::string>(), c["component"].get<std::string>(),
+          1e3 * c["rms"].get<double>(), 1e3 * c["rms_target"].get<double>(), c["sigma_D1_mm"]["realised"].get<double>(),
+          c["sigma_D1_mm"]["spectral"].get<double>(), c["sigma_D2_mm"]["realised"].get<double>(),
+          c["sigma_D2_mm"]["spectral"].get<double>());
   bool plots = !o.no_plots;
   if (plots) {
     plots = ferro::results::RunPlotScript(
@@ -327,7 +331,8 @@ void AddTrackGeometryCommands(CLI::App& app, std::vector<Command>* commands) {
                   "Override a model value, e.g. --set irregularities.synthetic[0].seed=7 (repeatable; the value is "
                   "read as YAML)");
   cmd->add_option("--spacing", options->spacing, "Spacing of the rows of geometry.csv in m (default 0.25)");
-  cmd->add_flag("--no-plots", options->no_plots, "Do not make the PNG plots (they need /usr/bin/python3 with matplotlib)");
+  cmd->add_flag("--no-plots", options->no_plots,
+                "Do not make the PNG plots (they need /usr/bin/python3 with matplotlib)");
   commands->push_back({cmd, [options] { return RunTrackGeometry(*options); }});
 }
 

@@ -50,7 +50,9 @@ void Diagnostics::ThrowIfErrors() const {
   if (has_errors()) throw InputError(Format());
 }
 
-void SourceMap::Record(const std::string& key_path, const SourceLocation& where) { entries_.emplace_back(key_path, where); }
+void SourceMap::Record(const std::string& key_path, const SourceLocation& where) {
+  entries_.emplace_back(key_path, where);
+}
 
 SourceLocation SourceMap::Where(const std::string& key_path, const SourceLocation& fallback) const {
   std::string path = key_path;

@@ -42,14 +42,20 @@ namespace internal {
 
 }  // namespace ferro
 
-#define FERRO_DEMAND(cond) \
-  do { if (!(cond)) ::ferro::internal::Abort(#cond, __FILE__, __LINE__); } while (0)
+#define FERRO_DEMAND(cond)                                            \
+  do {                                                                \
+    if (!(cond)) ::ferro::internal::Abort(#cond, __FILE__, __LINE__); \
+  } while (0)
 
 #ifdef NDEBUG
-#define FERRO_ASSERT(cond) do { } while (0)
+#define FERRO_ASSERT(cond) \
+  do {                     \
+  } while (0)
 #else
 #define FERRO_ASSERT(cond) FERRO_DEMAND(cond)
 #endif
 
-#define FERRO_THROW_UNLESS(cond, message) \
-  do { if (!(cond)) ::ferro::internal::Throw(#cond, (message), __FILE__, __LINE__); } while (0)
+#define FERRO_THROW_UNLESS(cond, message)                                        \
+  do {                                                                           \
+    if (!(cond)) ::ferro::internal::Throw(#cond, (message), __FILE__, __LINE__); \
+  } while (0)

@@ -53,7 +53,8 @@ double StateArchive::Number(const std::string& key) const {
 void StateArchive::GetVector(const std::string& key, VecX* v) const {
   const std::vector<double>& d = Doubles(key);
   if (static_cast<Eigen::Index>(d.size()) != v->size())
-    throw Error(fmt::format("checkpoint: '{}' holds {} values, expected {} (the model differs)", key, d.size(), v->size()));
+    throw Error(
+        fmt::format("checkpoint: '{}' holds {} values, expected {} (the model differs)", key, d.size(), v->size()));
   for (size_t i = 0; i < d.size(); ++i) (*v)[static_cast<Eigen::Index>(i)] = d[i];
 }
 

@@ -123,8 +123,8 @@ void FillPoint(const Surfaces& S, const Eigen::Isometry3d& X_TR, const PairEval&
 }
 
 /* Newton–Raphson on (s_w, s_r); returns false if it does not converge. */
-bool Newton(const Surfaces& S, double* s_w, double* s_r, PairEval* e, int* iterations,
-            double max_step = kMaxNewtonStep, int max_iterations = kMaxNewtonIterations) {
+bool Newton(const Surfaces& S, double* s_w, double* s_r, PairEval* e, int* iterations, double max_step = kMaxNewtonStep,
+            int max_iterations = kMaxNewtonIterations) {
   const double Lw = S.wheel->length(), Lr = S.rail->length();
   for (int it = 0; it < max_iterations; ++it) {
     S.Eval(*s_w, *s_r, e);
@@ -277,12 +277,12 @@ WheelsetTrackGeometry WheelsetTrackGeometry::Build(const WheelsetTrackSetup& set
     const double face_T = g.b_[i] + y_face;  // |y| of the flange face in T
     const double gauge_point_T = 0.5 * setup.gauge;
     if (y_face > -kInf && face_T >= gauge_point_T) {
-      diagnostics->Error({}, "gauge",
-                         fmt::format("the wheelset cannot be seated: the {} flange face ({:.2f} mm from the axle "
-                                     "centre, back-to-back {:.1f} mm) reaches beyond the gauge point ({:.2f} mm, "
-                                     "gauge {:.1f} mm); expected back_to_back + 2 × flange thickness < gauge",
-                                     ToString(side), face_T * 1e3, setup.back_to_back * 1e3, gauge_point_T * 1e3,
-                                     setup.gauge * 1e3));
+      diagnostics->Error(
+          {}, "gauge",
+          fmt::format("the wheelset cannot be seated: the {} flange face ({:.2f} mm from the axle "
+                      "centre, back-to-back {:.1f} mm) reaches beyond the gauge point ({:.2f} mm, "
+                      "gauge {:.1f} mm); expected back_to_back + 2 × flange thickness < gauge",
+                      ToString(side), face_T * 1e3, setup.back_to_back * 1e3, gauge_point_T * 1e3, setup.gauge * 1e3));
       continue;
     }
     const double tape_rail = g.b_[i] - std::abs(c);  // tape circle in the rail's frame P
@@ -319,7 +319,8 @@ WheelsetTrackGeometry WheelsetTrackGeometry::Build(const WheelsetTrackSetup& set
       const double s = r.length() * k / ns;
       const ProfileSample q = r.Eval(s);
       const double ylo = std::min(prev.y, q.y), yhi = std::max(prev.y, q.y);
-      const int b0 = static_cast<int>(std::ceil((ylo - env.y0) / env.dy)), b1 = static_cast<int>((yhi - env.y0) / env.dy);
+      const int b0 = static_cast<int>(std::ceil((ylo - env.y0) / env.dy)),
+                b1 = static_cast<int>((yhi - env.y0) / env.dy);
       for (int bin = std::max(0, b0); bin <= std::min(nb - 1, b1); ++bin) {
         const double yb = env.y0 + bin * env.dy;
         const double t = yhi > ylo ? (yb - prev.y) / (q.y - prev.y) : 0.0;
@@ -456,7 +457,8 @@ void WheelsetTrackGeometry::CalcWheelContacts(Side side, const Eigen::Isometry3d
     FillPoint(S, X_TR, e, s_w, s_r, &cp);
     cp.iterations = its;
   }
-  SmallSort(out->points.data(), out->count, [](const ContactPoint& a, const ContactPoint& b2) { return a.gap < b2.gap; });
+  SmallSort(out->points.data(), out->count,
+            [](const ContactPoint& a, const ContactPoint& b2) { return a.gap < b2.gap; });
   // 3. Contacts sharing one interpenetration (docs/contact.md §2). For each point, its ridge r is
   //    the lowest, over the other points, of the highest scanned gap between the two (its
   //    partner: that other point). Below zero, the depth −r is shared between the two in
@@ -546,7 +548,8 @@ void WheelsetTrackGeometry::CalcWheelContacts(Side side, const Eigen::Isometry3d
         }
         if (g1 >= 0.0) {
           const double t = g0 / (g0 - g1);
-          edge[dir] = nodes[static_cast<size_t>(k)].s + t * (nodes[static_cast<size_t>(next)].s - nodes[static_cast<size_t>(k)].s);
+          edge[dir] = nodes[static_cast<size_t>(k)].s +
+                      t * (nodes[static_cast<size_t>(next)].s - nodes[static_cast<size_t>(k)].s);
           break;
         }
         k = next;
@@ -698,9 +701,10 @@ WheelsetPose SolveRigidContact(const WheelsetTrackGeometry& g, double y, double 
         continue;
       }
       if (wc.count == 0)
-        throw NoContactError(fmt::format("y = {:.4f} mm, yaw = {:.4f} mrad: no contact found on the {} wheel (the "
-                                         "wheel is off the rail); reduce the lateral displacement",
-                                         y * 1e3, yaw * 1e3, ToString(side)));
+        throw NoContactError(
+            fmt::format("y = {:.4f} mm, yaw = {:.4f} mrad: no contact found on the {} wheel (the "
+                        "wheel is off the rail); reduce the lateral displacement",
+                        y * 1e3, yaw * 1e3, ToString(side)));
       const ContactPoint& c = wc.points[0];
       // Secant step on the wheel height (the gap falls by about n_z per unit of height); the
       // first step, and any step with an implausible slope, uses −n_z.
@@ -710,8 +714,10 @@ WheelsetPose SolveRigidContact(const WheelsetTrackGeometry& g, double y, double 
         const double sec = (c.gap - gap_prev[i]) / (h[i] - h_prev[i]);
         if (sec > 0.0 && sec < 1.5) slope = -sec;  // gap decreases as the wheel is lowered
       }
-      if (c.gap > 0.0) upper[i] = std::min(upper[i], h[i]);
-      else lower[i] = std::max(lower[i], h[i]);
+      if (c.gap > 0.0)
+        upper[i] = std::min(upper[i], h[i]);
+      else
+        lower[i] = std::max(lower[i], h[i]);
       h_prev[i] = h[i];
       gap_prev[i] = c.gap;
       have_prev[i] = true;
@@ -732,9 +738,10 @@ WheelsetPose SolveRigidContact(const WheelsetTrackGeometry& g, double y, double 
       return pose;
     }
   }
-  throw NumericalError(fmt::format("y = {:.4f} mm, yaw = {:.4f} mrad: the rigid contact position did not converge in "
-                                   "200 iterations; the profiles may have a contact jump here",
-                                   y * 1e3, yaw * 1e3));
+  throw NumericalError(
+      fmt::format("y = {:.4f} mm, yaw = {:.4f} mrad: the rigid contact position did not converge in "
+                  "200 iterations; the profiles may have a contact jump here",
+                  y * 1e3, yaw * 1e3));
 }
 
 }  // namespace ferro::contact

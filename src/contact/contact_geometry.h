@@ -43,15 +43,15 @@ inline constexpr int kMaxContactsPerWheel = 3;
 
 /// Input of the wheelset–track geometry (all SI).
 struct WheelsetTrackSetup {
-  std::array<ProfilePoints, 2> wheel{};  ///< [left, right], frame P
-  std::array<ProfilePoints, 2> rail{};   ///< [left, right], frame P, as laid unless `rail_inclination`
+  std::array<ProfilePoints, 2> wheel{};              ///< [left, right], frame P
+  std::array<ProfilePoints, 2> rail{};               ///< [left, right], frame P, as laid unless `rail_inclination`
   std::array<double, 2> nominal_radius{0.46, 0.46};  ///< r0 at the tape circle, m, > 0
   /// Lateral coordinate of the flange back in the wheel's frame P, m (< 0; EN 13715 wheels such
   /// as S1002: −0.070, the tape circle 70 mm from the flange back). NaN: the profile's smallest y.
   std::array<double, 2> flange_back{-0.070, -0.070};
-  double back_to_back{1.360};            ///< flange-back distance, m, > 0
-  double gauge{1.435};                   ///< gauge between gauge points, m, > 0
-  double gauge_depth{0.014};             ///< gauge point below the top of rail, m, > 0
+  double back_to_back{1.360};  ///< flange-back distance, m, > 0
+  double gauge{1.435};         ///< gauge between gauge points, m, > 0
+  double gauge_depth{0.014};   ///< gauge point below the top of rail, m, > 0
   /// Rotation applied to the rail profiles (rad, > 0 tilts the head towards the track centre;
   /// atan(1/40) for 1:40); 0 if the profile files are already inclined.
   double rail_inclination{0.0};
@@ -69,13 +69,13 @@ struct WheelsetPose {
 
 /// A contact point between one wheel and its rail.
 struct ContactPoint {
-  double s_w{0.0}, s_r{0.0};        ///< profile parameters (chord length), m
-  double y_wheel{0.0}, y_rail{0.0}; ///< lateral coordinate of the point in the wheel / rail frame P, m
-  double theta{0.0};                ///< wheel angle of the point (> 0 ahead of the axle), rad
-  Vec3 p_TCw{Vec3::Zero()};         ///< wheel surface point, in T, m
-  Vec3 p_TCr{Vec3::Zero()};         ///< rail surface point, in T, m
-  Mat3 R_TC{Mat3::Identity()};      ///< contact frame C in T (columns Cx, Cy, Cz)
-  double gap{0.0};                  ///< φ, > 0 separated, m
+  double s_w{0.0}, s_r{0.0};         ///< profile parameters (chord length), m
+  double y_wheel{0.0}, y_rail{0.0};  ///< lateral coordinate of the point in the wheel / rail frame P, m
+  double theta{0.0};                 ///< wheel angle of the point (> 0 ahead of the axle), rad
+  Vec3 p_TCw{Vec3::Zero()};          ///< wheel surface point, in T, m
+  Vec3 p_TCr{Vec3::Zero()};          ///< rail surface point, in T, m
+  Mat3 R_TC{Mat3::Identity()};       ///< contact frame C in T (columns Cx, Cy, Cz)
+  double gap{0.0};                   ///< φ, > 0 separated, m
   /// The part of this point's depth it shares with another contact in one interpenetration,
   /// along Cz, m (0 when the ridge between them is above zero): the penetration is
   /// −φ − ridge_depth, the shared depth split by prominence, so the normal force stays continuous
@@ -90,15 +90,15 @@ struct ContactPoint {
   /// The scan step there, m: the zone's edges are known to within it (hertz.h adds a quarter of
   /// it to u0, so that a zone the scan hardly resolves can only make the contact softer).
   double zone_resolution{0.0};
-  double contact_angle{0.0};        ///< γ, rad
-  double rolling_radius{0.0};       ///< ρ, m
+  double contact_angle{0.0};                                          ///< γ, rad
+  double rolling_radius{0.0};                                         ///< ρ, m
   double kappa_wx{0.0}, kappa_wy{0.0}, kappa_rx{0.0}, kappa_ry{0.0};  ///< convex positive, 1/m
   int iterations{0};
 };
 
 struct WheelContacts {
-  int count{0};  ///< contacts found, sorted by gap (the first is the closest)
-  int failed{0}; ///< Newton solves that did not converge
+  int count{0};   ///< contacts found, sorted by gap (the first is the closest)
+  int failed{0};  ///< Newton solves that did not converge
   std::array<ContactPoint, kMaxContactsPerWheel> points{};
 };
 

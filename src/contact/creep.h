@@ -33,11 +33,11 @@ enum class CreepModel { kKalkerLinear, kShenHedrickElkins, kPolach, kFastsim };
 
 /// Polach's parameters (Polach 2005; defaults: the commonly quoted dry set, UNVERIFIED).
 struct PolachParameters {
-  double k_a{1.0};   ///< reduction factor in the adhesion area, (0, 1]
-  double k_s{0.4};   ///< reduction factor in the slip area, (0, k_a]
-  double A{0.4};     ///< μ∞/μ0, (0, 1]
-  double B{0.6};     ///< falling-friction exponent, s/m, ≥ 0
-  bool spin{true};   ///< include the lateral force from spin (Polach 2000 formula)
+  double k_a{1.0};  ///< reduction factor in the adhesion area, (0, 1]
+  double k_s{0.4};  ///< reduction factor in the slip area, (0, k_a]
+  double A{0.4};    ///< μ∞/μ0, (0, 1]
+  double B{0.6};    ///< falling-friction exponent, s/m, ≥ 0
+  bool spin{true};  ///< include the lateral force from spin (Polach 2000 formula)
 };
 
 struct FastsimParameters {
@@ -45,13 +45,13 @@ struct FastsimParameters {
 };
 
 struct CreepInput {
-  double a{0.0}, b{0.0};  ///< semi-axes (a along the rolling direction), m, > 0
-  double N{0.0};          ///< normal load, N, ≥ 0
-  double G{0.0};          ///< combined shear modulus, Pa, > 0
-  double nu{0.28};        ///< combined Poisson ratio
-  double mu{0.3};         ///< friction coefficient (static μ0 for Polach), ≥ 0
+  double a{0.0}, b{0.0};                  ///< semi-axes (a along the rolling direction), m, > 0
+  double N{0.0};                          ///< normal load, N, ≥ 0
+  double G{0.0};                          ///< combined shear modulus, Pa, > 0
+  double nu{0.28};                        ///< combined Poisson ratio
+  double mu{0.3};                         ///< friction coefficient (static μ0 for Polach), ≥ 0
   double xi_x{0.0}, xi_y{0.0}, phi{0.0};  ///< creepages (phi in 1/m)
-  double speed{1.0};      ///< rolling speed V, m/s (Polach's slip velocity w = s V)
+  double speed{1.0};                      ///< rolling speed V, m/s (Polach's slip velocity w = s V)
 };
 
 struct CreepForce {

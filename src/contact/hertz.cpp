@@ -180,8 +180,7 @@ double HysteresisFactor(NormalDampingLaw law, double e) {
   }
 }
 
-double NormalForce(double K_H, double delta, double delta_dot, double impact_velocity,
-                   const NormalForceParameters& p) {
+double NormalForce(double K_H, double delta, double delta_dot, double impact_velocity, const NormalForceParameters& p) {
   if (delta <= 0.0) return 0.0;
   const double v0 = std::max(std::abs(impact_velocity), p.min_impact_velocity);
   const double f = K_H * delta * std::sqrt(delta) * (1.0 + HysteresisFactor(p.law, p.restitution) * delta_dot / v0);

@@ -93,7 +93,6 @@ double HysteresisFactor(NormalDampingLaw law, double restitution);
 
 /// Normal force for penetration δ (m, force 0 if δ ≤ 0), rate δ̇ (m/s, > 0 approaching) and
 /// impact velocity δ̇⁻ (m/s). The force never pulls (clamped at 0).
-double NormalForce(double K_H, double delta, double delta_dot, double impact_velocity,
-                   const NormalForceParameters& p);
+double NormalForce(double K_H, double delta, double delta_dot, double impact_velocity, const NormalForceParameters& p);
 
 }  // namespace ferro::contact

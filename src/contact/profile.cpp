@@ -73,7 +73,8 @@ bool ValidateProfilePoints(const ProfilePoints& p, Diagnostics* diagnostics) {
   }
   for (size_t i = 0; i < n; ++i) {
     if (!std::isfinite(p.y[i]) || !std::isfinite(p.z[i])) {
-      diagnostics->Error(At(p, i), what, fmt::format("point {}: expected finite coordinates, got ({}, {})", i + 1, p.y[i], p.z[i]));
+      diagnostics->Error(At(p, i), what,
+                         fmt::format("point {}: expected finite coordinates, got ({}, {})", i + 1, p.y[i], p.z[i]));
       return false;
     }
   }
@@ -104,10 +105,11 @@ bool ValidateProfilePoints(const ProfilePoints& p, Diagnostics* diagnostics) {
       continue;
     }
     if (dy < -kMaxOverhang) {
-      diagnostics->Error(At(p, i), what,
-                         fmt::format("points not sorted: point {} (y = {}) lies {} before point {} (y = {}); expected y "
-                                     "increasing (overhang up to {} is accepted)",
-                                     i + 1, Mm(p.y[i]), Mm(-dy), i, Mm(p.y[i - 1]), Mm(kMaxOverhang)));
+      diagnostics->Error(
+          At(p, i), what,
+          fmt::format("points not sorted: point {} (y = {}) lies {} before point {} (y = {}); expected y "
+                      "increasing (overhang up to {} is accepted)",
+                      i + 1, Mm(p.y[i]), Mm(-dy), i, Mm(p.y[i - 1]), Mm(kMaxOverhang)));
     }
   }
   if (diagnostics->error_count() > errors_before) return false;

@@ -60,8 +60,8 @@ ProfileFormat FormatFromExtension(const std::string& file) {
 }
 
 /* Plain columns of numbers (csv or en15302). */
-bool ParseColumns(const std::string& text, const std::string& file, bool csv, double default_unit,
-                  ProfilePoints* out, Diagnostics* diagnostics) {
+bool ParseColumns(const std::string& text, const std::string& file, bool csv, double default_unit, ProfilePoints* out,
+                  Diagnostics* diagnostics) {
   std::istringstream in(text);
   std::string line;
   int line_no = 0;
@@ -135,7 +135,8 @@ bool ParseSimpack(const std::string& text, const std::string& file, ProfilePoint
       const auto f = Fields(t, true);
       double a = 0.0, b = 0.0;
       if (f.size() < 2 || !ToDouble(f[0], &a) || !ToDouble(f[1], &b)) {
-        diagnostics->Error({file, line_no, 1}, "profile", fmt::format("expected 'y z [weight]', got '{}'", t.substr(0, 60)));
+        diagnostics->Error({file, line_no, 1}, "profile",
+                           fmt::format("expected 'y z [weight]', got '{}'", t.substr(0, 60)));
         continue;
       }
       y.push_back(a);
@@ -161,9 +162,11 @@ bool ParseSimpack(const std::string& text, const std::string& file, ProfilePoint
   const auto get = [&](const std::string& k, double def) { return keys.count(k) ? keys[k] : def; };
   const double type = get("type", -1);
   if (type == 0 && out->kind == ProfileKind::kWheel)
-    diagnostics->Warning({file, key_line["type"], 1}, "profile", "the file says type = 0 (rail) but is read as a wheel");
+    diagnostics->Warning({file, key_line["type"], 1}, "profile",
+                         "the file says type = 0 (rail) but is read as a wheel");
   if (type == 1 && out->kind == ProfileKind::kRail)
-    diagnostics->Warning({file, key_line["type"], 1}, "profile", "the file says type = 1 (wheel) but is read as a rail");
+    diagnostics->Warning({file, key_line["type"], 1}, "profile",
+                         "the file says type = 1 (wheel) but is read as a rail");
   if (get("rotate", 0.0) != 0.0) {
     diagnostics->Error({file, key_line["rotate"], 1}, "profile",
                        "rotate is not supported; expected 0; hint: rotate the points before exporting, or give the "
@@ -276,7 +279,8 @@ std::string FormatProfileCsv(const ProfilePoints& points, const std::string& com
   std::string line;
   while (std::getline(c, line)) out += "# " + line + "\n";
   out += "y_mm,z_mm\n";
-  for (size_t i = 0; i < points.y.size(); ++i) out += fmt::format("{:.6f},{:.6f}\n", points.y[i] * 1e3, points.z[i] * 1e3);
+  for (size_t i = 0; i < points.y.size(); ++i)
+    out += fmt::format("{:.6f},{:.6f}\n", points.y[i] * 1e3, points.z[i] * 1e3);
   return out;
 }
 

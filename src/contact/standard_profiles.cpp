@@ -42,8 +42,15 @@ double S1002RadiusIncrementMm(double s) {
   const auto sq = [](double v) { return v * v; };
   if (s >= 32.15796) return 1.364323640 - 0.066666667 * s;
   if (s >= -26.0) {
-    const double c[] = {0.0, -3.358537058e-02, 1.565681624e-03, -2.810427944e-05, 5.844240864e-08,
-                        -1.562379023e-08, 5.309217349e-15, -5.957839843e-12, 2.646656573e-13};
+    const double c[] = {0.0,
+                        -3.358537058e-02,
+                        1.565681624e-03,
+                        -2.810427944e-05,
+                        5.844240864e-08,
+                        -1.562379023e-08,
+                        5.309217349e-15,
+                        -5.957839843e-12,
+                        2.646656573e-13};
     double f = 0.0;
     for (int k = 8; k >= 0; --k) f = f * s + c[k];
     return f;
@@ -68,12 +75,13 @@ ProfilePoints MakeS1002(double step_mm) {
   p.source = "S1002 (generated from the EN 13715 defining sections)";
   std::vector<double> ys, zs;
   // Dense in S near the vertical flange back (S = −70) by the substitution S = −70 + 130 u².
-  Resample([](double u, double* y, double* z) {
-             const double s = -70.0 + 130.0 * u * u;
-             *y = s;
-             *z = -S1002RadiusIncrementMm(s);
-           },
-           0.0, 1.0, 400000, step_mm, &ys, &zs);
+  Resample(
+      [](double u, double* y, double* z) {
+        const double s = -70.0 + 130.0 * u * u;
+        *y = s;
+        *z = -S1002RadiusIncrementMm(s);
+      },
+      0.0, 1.0, 400000, step_mm, &ys, &zs);
   for (size_t i = 0; i < ys.size(); ++i) {
     p.y.push_back(ys[i] * 1e-3);
     p.z.push_back(zs[i] * 1e-3);
@@ -94,11 +102,12 @@ ProfilePoints Make60E1(double step_mm) {
   for (const Arc& a : arcs) {
     const double t0 = std::asin((a.y0 - a.cy) / a.r), t1 = std::asin(std::min(1.0, (a.y1 - a.cy) / a.r));
     std::vector<double> yy, zz;
-    Resample([&](double t, double* y, double* z) {
-               *y = a.cy + a.r * std::sin(t);
-               *z = a.cz + a.r * std::cos(t);
-             },
-             t0, t1, 20000, step_mm, &yy, &zz);
+    Resample(
+        [&](double t, double* y, double* z) {
+          *y = a.cy + a.r * std::sin(t);
+          *z = a.cz + a.r * std::cos(t);
+        },
+        t0, t1, 20000, step_mm, &yy, &zz);
     const size_t start = ys.empty() ? 0 : 1;  // the joint point once
     for (size_t i = start; i < yy.size(); ++i) {
       ys.push_back(yy[i]);
@@ -109,11 +118,12 @@ ProfilePoints Make60E1(double step_mm) {
     const double y0 = ys.back(), z0 = zs.back(), z1 = -27.263;
     const double y1 = y0 + (z0 - z1) / 20.0;  // 1:20 from vertical
     std::vector<double> yy, zz;
-    Resample([&](double t, double* y, double* z) {
-               *y = y0 + (y1 - y0) * t;
-               *z = z0 + (z1 - z0) * t;
-             },
-             0.0, 1.0, 2000, step_mm, &yy, &zz);
+    Resample(
+        [&](double t, double* y, double* z) {
+          *y = y0 + (y1 - y0) * t;
+          *z = z0 + (z1 - z0) * t;
+        },
+        0.0, 1.0, 2000, step_mm, &yy, &zz);
     for (size_t i = 1; i < yy.size(); ++i) {
       ys.push_back(yy[i]);
       zs.push_back(zz[i]);

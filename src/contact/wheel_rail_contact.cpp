@@ -89,7 +89,8 @@ void CalcForcesAtContacts(const WheelsetTrackGeometry& g, const ContactModelPara
       cf.area = patch.area;
       cf.max_pressure = patch.normal_force > 0.0 ? patch.p0 * cf.normal_force / patch.normal_force : 0.0;
     } else {
-      const double B = EffectiveLateralCurvature(0.5 * (c.kappa_wy + c.kappa_ry), -c.gap, c.zone_half_width, c.zone_resolution);
+      const double B =
+          EffectiveLateralCurvature(0.5 * (c.kappa_wy + c.kappa_ry), -c.gap, c.zone_half_width, c.zone_resolution);
       const HertzEllipse h = CalcHertzEllipse(0.5 * (c.kappa_wx + c.kappa_rx), B, E_star);
       cf.hertz_clamped = h.clamped;
       cf.normal_force = NormalForce(h.stiffness, cf.penetration, cf.penetration_rate, v0, p.normal);
@@ -131,9 +132,7 @@ void CalcForcesAtContacts(const WheelsetTrackGeometry& g, const ContactModelPara
   }
 }
 
-const char* ToString(NormalModel model) {
-  return model == NormalModel::kKikPiotrowski ? "kik_piotrowski" : "hertz";
-}
+const char* ToString(NormalModel model) { return model == NormalModel::kKikPiotrowski ? "kik_piotrowski" : "hertz"; }
 
 WheelsetState RollingState(const WheelsetTrackGeometry& g, const WheelsetPose& pose, double speed) {
   WheelsetState s;
@@ -173,8 +172,10 @@ WheelsetPose SolveLoadedContact(const WheelsetTrackGeometry& g, const ContactMod
       WheelForces& wf = (*forces)[i];
       CalcWheelForces(g, p, side, state, rail, ws, &memory, &wf);
       const double fz = wf.f_T.z();
-      if (fz > wheel_load) lower[i] = std::max(lower[i], h[i]);  // too deep: the solution is higher
-      else upper[i] = std::min(upper[i], h[i]);
+      if (fz > wheel_load)
+        lower[i] = std::max(lower[i], h[i]);  // too deep: the solution is higher
+      else
+        upper[i] = std::min(upper[i], h[i]);
       double stiffness = 0.0;  // dFz/d(depth)
       for (int k = 0; k < wf.count; ++k) {
         const ContactForces& c = wf.contacts[k];
@@ -209,13 +210,14 @@ WheelsetPose SolveLoadedContact(const WheelsetTrackGeometry& g, const ContactMod
     h[0] = h_new[0];
     h[1] = h_new[1];
   }
-  throw NumericalError(fmt::format("y = {:.4f} mm, yaw = {:.4f} mrad: the loaded contact (wheel load {} N) did not "
-                                   "converge in 200 iterations; try a larger load or check the profiles",
-                                   y * 1e3, yaw * 1e3, wheel_load));
+  throw NumericalError(
+      fmt::format("y = {:.4f} mm, yaw = {:.4f} mrad: the loaded contact (wheel load {} N) did not "
+                  "converge in 200 iterations; try a larger load or check the profiles",
+                  y * 1e3, yaw * 1e3, wheel_load));
 }
 
 std::vector<double> CalcRollingRadiusDifference(const WheelsetTrackGeometry& g, const std::vector<double>& ys,
-                                               RigidSeat seat) {
+                                                RigidSeat seat) {
   std::vector<double> out;
   ContactSearchWorkspace ws;
   std::array<WheelContacts, 2> contacts;
@@ -275,8 +277,10 @@ double Bisect(const F& f, double lo, double hi) {
   const bool lo_negative = f(lo) <= 0.0;
   for (int it = 0; it < 60; ++it) {
     const double mid = 0.5 * (lo + hi);
-    if ((f(mid) <= 0.0) == lo_negative) lo = mid;
-    else hi = mid;
+    if ((f(mid) <= 0.0) == lo_negative)
+      lo = mid;
+    else
+      hi = mid;
   }
   return 0.5 * (lo + hi);
 }
@@ -316,8 +320,10 @@ double NonlinearIntegrationConicity(const SampledDeltaR& d, double amp, double* 
     const double u = kPi * ((k + 0.5) / kNodes - 0.5);
     const double q = f1 - d.Integral(*centre + amp * std::sin(u));  // (e0 r0) ψ²
     largest = std::max(largest, q);
-    if (q <= 0.0) turns_back = true;
-    else j += amp * std::cos(u) / std::sqrt(q);
+    if (q <= 0.0)
+      turns_back = true;
+    else
+      j += amp * std::cos(u) / std::sqrt(q);
   }
   if (largest < 1e-18) return 0.0;  // Δr ≡ 0 over the oscillation (1e-18 m²: far below any profile's Δr)
   if (turns_back) return kNaN;      // the heading vanishes inside: Δr not monotonic enough for this ŷ

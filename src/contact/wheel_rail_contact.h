@@ -65,11 +65,11 @@ struct ContactForces {
   /// Lateral position of the load resultant along Cy of the search's (deepest) point, m: 0 for
   /// Hertz; for Kik–Piotrowski `point` has been moved there.
   double pressure_centre{0.0};
-  double normal_force{0.0};      ///< N, ≥ 0
+  double normal_force{0.0};  ///< N, ≥ 0
   double xi_x{0.0}, xi_y{0.0}, phi{0.0};
-  CreepForce creep{};            ///< in C, on the wheel
-  Vec3 f_T{Vec3::Zero()};        ///< force on the wheel at the contact point, in T, N
-  Vec3 t_T{Vec3::Zero()};        ///< spin moment on the wheel, in T, N m
+  CreepForce creep{};      ///< in C, on the wheel
+  Vec3 f_T{Vec3::Zero()};  ///< force on the wheel at the contact point, in T, N
+  Vec3 t_T{Vec3::Zero()};  ///< spin moment on the wheel, in T, N m
   bool hertz_clamped{false};
 };
 
@@ -106,7 +106,8 @@ void CalcForcesAtContacts(const WheelsetTrackGeometry& g, const ContactModelPara
 
 /// Moves the rail points of `contacts` with the rail from pose X_TR_from to X_TR_to (a small
 /// motion) and updates their gaps to first order along the contact normal.
-void MoveContactsWithRail(const Eigen::Isometry3d& X_TR_from, const Eigen::Isometry3d& X_TR_to, WheelContacts* contacts);
+void MoveContactsWithRail(const Eigen::Isometry3d& X_TR_from, const Eigen::Isometry3d& X_TR_to,
+                          WheelContacts* contacts);
 
 WheelsetPose SolveLoadedContact(const WheelsetTrackGeometry& g, const ContactModelParameters& p, double y, double yaw,
                                 double wheel_load, double speed, ContactSearchWorkspace* ws,
@@ -120,7 +121,7 @@ WheelsetState RollingState(const WheelsetTrackGeometry& g, const WheelsetPose& p
 /// EN 15302's Δr function and the equivalent conicity, kWheelset for the static pose of the rolled
 /// wheelset (RigidSeat). @throws NumericalError where no seat is found.
 std::vector<double> CalcRollingRadiusDifference(const WheelsetTrackGeometry& g, const std::vector<double>& ys,
-                                               RigidSeat seat);
+                                                RigidSeat seat);
 
 /// Methods for the equivalent conicity tan γe of a Δr function at an amplitude ŷ.
 enum class ConicityMethod {

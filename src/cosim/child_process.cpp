@@ -54,8 +54,8 @@ ChildProcess ChildProcess::Spawn(const std::string& program_as_given, const std:
   if (!output.log_file.empty()) {
     log_fd = ::open(output.log_file.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
     if (log_fd < 0)
-      throw Error(fmt::format("cannot start '{}': cannot open its log file '{}': {}", program_as_given,
-                              output.log_file, std::strerror(errno)));
+      throw Error(fmt::format("cannot start '{}': cannot open its log file '{}': {}", program_as_given, output.log_file,
+                              std::strerror(errno)));
     posix_spawn_file_actions_adddup2(&actions, log_fd, STDOUT_FILENO);
     posix_spawn_file_actions_adddup2(&actions, log_fd, STDERR_FILENO);
   }
@@ -94,8 +94,7 @@ ChildProcess ChildProcess::Spawn(const std::string& program_as_given, const std:
 }
 
 ChildProcess::ChildProcess(ChildProcess&& other) noexcept
-    : pid_(other.pid_), reaped_(other.reaped_), program_(std::move(other.program_)),
-      exit_(other.exit_) {
+    : pid_(other.pid_), reaped_(other.reaped_), program_(std::move(other.program_)), exit_(other.exit_) {
   other.reaped_ = true;
 }
 
@@ -158,8 +157,7 @@ ChildExit ChildProcess::WaitOrKill(double timeout_s) {
   ChildExit e;
   if (WaitFor(timeout_s, &e)) return e;
   Kill();
-  throw Error(fmt::format("'{}' (pid {}) did not finish within {} s and was killed", program_,
-                          pid_, timeout_s));
+  throw Error(fmt::format("'{}' (pid {}) did not finish within {} s and was killed", program_, pid_, timeout_s));
 }
 
 ChildExit ChildProcess::Wait() {

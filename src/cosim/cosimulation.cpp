@@ -153,9 +153,10 @@ PreparedVehicle PrepareVehicle(const CoupledModel& m, const RunParameters& p) {
   held_state.v.setZero();
   const multibody::StaticResult sr = SolveStaticEquilibrium(held, nullptr, multibody::StaticConfig{}, &held_state);
   if (!sr.converged) {
-    throw NumericalError(fmt::format("vehicle statics (wheelsets held) did not converge in {} iterations, residual "
-                                     "{:.3g} N; hint: check the suspension preloads and stiffnesses",
-                                     sr.iterations, sr.residual));
+    throw NumericalError(
+        fmt::format("vehicle statics (wheelsets held) did not converge in {} iterations, residual "
+                    "{:.3g} N; hint: check the suspension preloads and stiffnesses",
+                    sr.iterations, sr.residual));
   }
   multibody::Workspace ws = held.MakeWorkspace();
   multibody::CalcAccelerations(held, held_state, nullptr, &ws);
@@ -165,7 +166,8 @@ PreparedVehicle PrepareVehicle(const CoupledModel& m, const RunParameters& p) {
   const double b_c = 0.5 * (m.contact_geometry.tape_offset(contact::Side::kLeft) +
                             m.contact_geometry.tape_offset(contact::Side::kRight));
   out.wheel_loads.assign(2 * m.wheelsets.size(), 0.0);
-  for (int b = 0; b < n; ++b) out.total_weight += m.vehicle.bodies[static_cast<size_t>(b)].mass * m.vehicle.gravity_W.norm();
+  for (int b = 0; b < n; ++b)
+    out.total_weight += m.vehicle.bodies[static_cast<size_t>(b)].mass * m.vehicle.gravity_W.norm();
 
   // 4. Each wheelset pressed into its rails by its load; the rest of the vehicle follows it down.
   double dz_sum = 0.0;
@@ -208,8 +210,8 @@ PreparedVehicle PrepareVehicle(const CoupledModel& m, const RunParameters& p) {
       pose = contact::SolveLoadedContact(m.contact_geometry, m.contact_parameters, X_TS_old.translation().y(), yaw,
                                          0.5 * (q_left + q_right), std::max(p.speed, 0.1), &search, &forces);
     } catch (const Error& e) {
-      Fail(m, fmt::format("wheelset '{}' cannot be seated on the rails at {:.1f} mm lateral offset: {}",
-                          BodyName(m, b), 1e3 * X_TS_old.translation().y(), e.what()));
+      Fail(m, fmt::format("wheelset '{}' cannot be seated on the rails at {:.1f} mm lateral offset: {}", BodyName(m, b),
+                          1e3 * X_TS_old.translation().y(), e.what()));
     }
     pose.pitch = 0.0;
     Eigen::Isometry3d X_TS = m.contact_geometry.PoseToTransform(pose);
@@ -238,7 +240,8 @@ PreparedVehicle PrepareVehicle(const CoupledModel& m, const RunParameters& p) {
   const Vec3 t_W = ref.FrameAt(run.start_s).linear().col(0);
   held_state.v.setZero();
   for (int b = 0; b < n; ++b) multibody::Velocity(held_state.v, multibody::BodyIndex(b)) = p.speed * t_W;
-  for (int b : m.wheelsets) multibody::AngularVelocity(held_state.v, multibody::BodyIndex(b)) = Vec3(0.0, p.speed / r0, 0.0);
+  for (int b : m.wheelsets)
+    multibody::AngularVelocity(held_state.v, multibody::BodyIndex(b)) = Vec3(0.0, p.speed / r0, 0.0);
   held_state.t = 0.0;
   multibody::AssembleConfiguration(m.vehicle, &held_state);
   out.initial = held_state;
@@ -267,8 +270,9 @@ void InProcessTrack::Initialize(VehicleSide* vehicle, ExchangeBuffers* x) {
 
 namespace {
 [[noreturn]] void RefuseCheckpoint() {
-  throw Error("checkpoints: the track in another program (run.deployment: mapped) is not checkpointed; "
-              "hint: run.deployment: in_process, or run.checkpoint_every: 0");
+  throw Error(
+      "checkpoints: the track in another program (run.deployment: mapped) is not checkpointed; "
+      "hint: run.deployment: in_process, or run.checkpoint_every: 0");
 }
 }  // namespace
 
@@ -296,7 +300,8 @@ RunOutcome RunVehicle(const CoupledModel& model, const RunParameters& parameters
     vehicle.SeatOnRailBodies();
   }
   multibody::Simulator sim(model.vehicle, VehicleIntegratorConfig(run, parameters.duration, flexibility));
-  sim.SetAppliedForce([&vehicle](const multibody::State& s, multibody::ExternalLoads* l) { vehicle.AddContactForces(s, l); });
+  sim.SetAppliedForce(
+      [&vehicle](const multibody::State& s, multibody::ExternalLoads* l) { vehicle.AddContactForces(s, l); });
   if (vehicle.num_rail_body_states() > 0) {
     sim.SetAuxiliaryStates(vehicle.num_rail_body_states(), run.vehicle_atol,
                            [&vehicle](const multibody::State& s, double* d) { vehicle.CalcRailBodyDerivatives(s, d); });
@@ -425,8 +430,7 @@ RunOutcome RunVehicle(const CoupledModel& model, const RunParameters& parameters
     outcome.failure = e.what();
   }
   outcome.vehicle_rhs = sim.rhs_evaluations();
-  outcome.wall_seconds =
-      wall_before + std::chrono::duration<double>(std::chrono::steady_clock::now() - t_wall).count();
+  outcome.wall_seconds = wall_before + std::chrono::duration<double>(std::chrono::steady_clock::now() - t_wall).count();
   return outcome;
 }
 

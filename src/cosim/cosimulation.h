@@ -33,7 +33,7 @@ struct CoupledModel {
   multibody::State vehicle_initial{};  ///< As assembled in the vehicle file (carbody at x = 0, z = 0 top of rail).
   std::vector<int> wheelsets{};        ///< Body indices, front to back.
   int carbody{-1};
-  std::vector<int> bogie_frames{};     ///< Body indices of the bogie frames, front to back.
+  std::vector<int> bogie_frames{};  ///< Body indices of the bogie frames, front to back.
   contact::WheelsetTrackGeometry contact_geometry{};
   contact::ContactModelParameters contact_parameters{};
   track::TrackSpec track_spec{};
@@ -65,15 +65,15 @@ double WindowOffset(const CoupledModel& model, double s_centre);
 /// What a run reports at each output (every run.output_every exchange steps).
 struct RunFrame {
   double t{0.0};
-  long step{0};                           ///< exchange steps so far
+  long step{0};  ///< exchange steps so far
   const multibody::OutputSample* vehicle{nullptr};
   const std::array<WheelsetOutput, kMaxWheelsets>* wheelsets{nullptr};
   const std::array<WheelOutput, kMaxWheels>* wheels{nullptr};
   int num_wheelsets{0};
   const VehicleSide* coupling{nullptr};
-  const FlexibleTrack* track{nullptr};    ///< null on rigid track
+  const FlexibleTrack* track{nullptr};  ///< null on rigid track
   track::StepReport last_track_step{};
-  long track_iterations{0};               ///< sum over the steps so far
+  long track_iterations{0};  ///< sum over the steps so far
 };
 
 class RunObserver {
@@ -152,7 +152,9 @@ class InProcessTrack final : public TrackCoupling {
   void Initialize(VehicleSide* vehicle, ExchangeBuffers* x) override;
   track::StepReport Step(VehicleSide* vehicle, ExchangeBuffers* x) override { return track_->Step(vehicle, x); }
   const FlexibleTrack* track() const override { return track_.get(); }
-  void SaveState(const std::string& prefix, StateArchive* archive) const override { track_->SaveState(prefix, archive); }
+  void SaveState(const std::string& prefix, StateArchive* archive) const override {
+    track_->SaveState(prefix, archive);
+  }
   void RestoreState(const std::string& prefix, const StateArchive& archive) override {
     track_->RestoreState(prefix, archive);
   }
@@ -173,9 +175,9 @@ std::unique_ptr<FlexibleTrack> MakeFlexibleTrack(const CoupledModel& model, cons
 /// given `resume_from` (such a checkpoint of the same model and parameters) continues from it and
 /// repeats, bit for bit, what the run that wrote it did afterwards.
 struct RunCheckpoints {
-  double every{0.0};                                  ///< s of simulated time, > 0 (0: none).
-  std::function<void(StateArchive*)> write{};         ///< Called with each checkpoint (may add to it).
-  const StateArchive* resume_from{nullptr};           ///< Continue from this checkpoint.
+  double every{0.0};                           ///< s of simulated time, > 0 (0: none).
+  std::function<void(StateArchive*)> write{};  ///< Called with each checkpoint (may add to it).
+  const StateArchive* resume_from{nullptr};    ///< Continue from this checkpoint.
 };
 
 /// The simulated time of a checkpoint (StateArchive from RunCheckpoints::write), s.

@@ -73,11 +73,15 @@ CriticalSpeedSearch BisectCriticalSpeed(const CriticalSpeedSpec& spec, const Cri
     return s.runs.back().stable;
   };
   double lo = spec.from, hi = spec.to;
-  if (EndsOutsideTheRange(spec, stable_at(lo), [&] { return stable_at(hi); }, &s)) return s;
+  if (EndsOutsideTheRange(
+          spec, stable_at(lo), [&] { return stable_at(hi); }, &s))
+    return s;
   while (hi - lo > spec.resolution) {
     const double mid = 0.5 * (lo + hi);
-    if (stable_at(mid)) lo = mid;
-    else hi = mid;
+    if (stable_at(mid))
+      lo = mid;
+    else
+      hi = mid;
   }
   return Found(lo, hi, &s);
 }
@@ -102,7 +106,9 @@ CriticalSpeedSearch BisectCriticalSpeedTwoAtATime(const CriticalSpeedSpec& spec,
   // Plain variables, not a structured binding: clang 14 cannot capture those in a lambda.
   std::pair<CriticalSpeedRun, CriticalSpeedRun> ends = two_runs(lo, hi);
   CriticalSpeedRun run_lo = std::move(ends.first), run_hi = std::move(ends.second);
-  if (EndsOutsideTheRange(spec, accept(run_lo), [&] { return accept(run_hi); }, &s)) return s;
+  if (EndsOutsideTheRange(
+          spec, accept(run_lo), [&] { return accept(run_hi); }, &s))
+    return s;
   // The speculative run of the last round, if any.
   std::optional<CriticalSpeedRun> ahead;
   while (hi - lo > spec.resolution) {
@@ -206,8 +212,8 @@ CriticalSpeedRun AssessCriticalSpeedRun(const RunParameters& parameters, const R
   for (const HuntingMetrics& h : hunting) {
     const double end_amplitude = FiniteOrNaN(h.amplitude_end);
     const bool settled = end_amplitude < 0.1 * spec.lateral_offset;  // false for NaN
-    r.stable = r.stable && (settled || h.verdict == HuntingVerdict::kDecaying ||
-                            h.verdict == HuntingVerdict::kTooSmallToTell);
+    r.stable =
+        r.stable && (settled || h.verdict == HuntingVerdict::kDecaying || h.verdict == HuntingVerdict::kTooSmallToTell);
     // The rate the verdict was made from (σ_late for a hunting record), else the whole record's.
     double rate = FiniteOrNaN(h.verdict_decay_rate);
     if (std::isnan(rate)) rate = FiniteOrNaN(h.decay_rate);

@@ -103,7 +103,7 @@ class WheelsetLateralRecorder final : public RunObserver {
  public:
   WheelsetLateralRecorder(const CoupledModel& model, const RunParameters& parameters);
   bool OnFrame(const RunFrame& frame) override;
-  const std::vector<double>& times() const { return t_; }                               ///< s
+  const std::vector<double>& times() const { return t_; }                                 ///< s
   const std::vector<double>& lateral(int k) const { return y_[static_cast<size_t>(k)]; }  ///< m, wheelset k
   int num_wheelsets() const { return static_cast<int>(y_.size()); }
 

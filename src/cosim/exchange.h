@@ -26,11 +26,11 @@ inline constexpr int kMaxContactsPerRailLoad = 3;
 
 /// The rail under one wheel.
 struct RailKinematics {
-  double s{0.0};                  ///< arc length of the sample, m
-  Vec3 d_T{Vec3::Zero()};         ///< beam-axis translation, m
-  Vec3 theta_T{Vec3::Zero()};     ///< cross-section rotation, rad
-  Vec3 d_dot_T{Vec3::Zero()};     ///< m/s
-  Vec3 theta_dot_T{Vec3::Zero()}; ///< rad/s
+  double s{0.0};                   ///< arc length of the sample, m
+  Vec3 d_T{Vec3::Zero()};          ///< beam-axis translation, m
+  Vec3 theta_T{Vec3::Zero()};      ///< cross-section rotation, rad
+  Vec3 d_dot_T{Vec3::Zero()};      ///< m/s
+  Vec3 theta_dot_T{Vec3::Zero()};  ///< rad/s
 
   static constexpr int kSize = 13;
   void Pack(double* out) const;

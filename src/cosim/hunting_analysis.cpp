@@ -94,7 +94,7 @@ struct Detection {
   std::vector<double> crossings;
   std::vector<HuntingPeak> peaks;
   std::vector<double> crossing_slopes;  // dy/dt at each crossing, m/s
-  double half_period{0.0};  // median crossing spacing, s
+  double half_period{0.0};              // median crossing spacing, s
 };
 
 /* Half-cycle index of each event: a half-cycle that stayed inside the noise band leaves a gap
@@ -110,8 +110,8 @@ std::vector<double> HalfCycleIndex(const std::vector<double>& times, double half
 /* The extremum of d = y − y_eq (sign s) around sample k: vertex of the least-squares parabola
    through the samples within ±half_width of t[k]; the middle of the plateau if that parabola is
    flat or has the wrong curvature (a clipped limit cycle). */
-HuntingPeak RefinePeak(std::span<const double> t, std::span<const double> y, double y_eq, int s,
-                       std::size_t ia, std::size_t ib, std::size_t k, double half_width, double amp) {
+HuntingPeak RefinePeak(std::span<const double> t, std::span<const double> y, double y_eq, int s, std::size_t ia,
+                       std::size_t ib, std::size_t k, double half_width, double amp) {
   // Centre on the plateau of samples within a hair of the largest one (a clipped top).
   const double top = s * (y[k] - y_eq);
   const double tol = 1e-9 * std::max(amp, std::abs(top));
@@ -163,7 +163,7 @@ struct Crossing {
 };
 
 Crossing CrossingTime(std::span<const double> t, std::span<const double> y, double y_eq, std::size_t j_exit,
-                    std::size_t i_in, double half_period_hint) {
+                      std::size_t i_in, double half_period_hint) {
   // Fallback: the linear interpolation at the last sign change before i_in.
   std::size_t j = i_in;
   const double sgn = y[i_in] - y_eq > 0 ? 1.0 : -1.0;
@@ -413,8 +413,8 @@ HuntingMetrics AnalyseWindow(std::span<const double> ts, std::span<const double>
     m.decay_rate = DecayRate(m.peaks, 0, y_eq);
     m.decay_rate_late = DecayRate(m.peaks, std::min(np / 2, np - 3), y_eq);
     m.log_decrement = m.decay_rate / m.frequency;
-    m.damping_ratio = m.log_decrement / std::sqrt(4.0 * std::numbers::pi * std::numbers::pi +
-                                                  m.log_decrement * m.log_decrement);
+    m.damping_ratio =
+        m.log_decrement / std::sqrt(4.0 * std::numbers::pi * std::numbers::pi + m.log_decrement * m.log_decrement);
     m.amplitude_start = std::abs(m.peaks.front().y - y_eq);
     m.amplitude_end = std::abs(m.peaks.back().y - y_eq);
   } else {
@@ -432,24 +432,26 @@ HuntingMetrics AnalyseWindow(std::span<const double> ts, std::span<const double>
   } else if (std::isfinite(m.frequency) && m.wavelength < o.min_wavelength) {
     m.verdict = HuntingVerdict::kNotAnalysed;
     m.verdict_basis = HuntingVerdictBasis::kNotAnalysed;
-    m.note = fmt::format("the oscillation found, f = {:.3g} Hz, has a wavelength V/f = {:.3g} m below {:.3g} m "
-                         "(min_wavelength): not wheelset hunting (sleeper passing, corrugation?); no verdict",
-                         m.frequency, m.wavelength, o.min_wavelength);
+    m.note = fmt::format(
+        "the oscillation found, f = {:.3g} Hz, has a wavelength V/f = {:.3g} m below {:.3g} m "
+        "(min_wavelength): not wheelset hunting (sleeper passing, corrugation?); no verdict",
+        m.frequency, m.wavelength, o.min_wavelength);
   } else if (std::isfinite(m.frequency) && periods < o.min_periods) {
     m.verdict = HuntingVerdict::kNotAnalysed;
     m.verdict_basis = HuntingVerdictBasis::kNotAnalysed;
-    m.note = fmt::format("the {:.3g} s after the skip hold {:.2g} periods of the {:.3g} Hz oscillation, fewer than "
-                         "{:.3g} (min_periods): too short to tell whether it decays; hint: a run of at least "
-                         "{:.3g} s after skip_time",
-                         m.t_end - m.t_start, periods, m.frequency, o.min_periods, o.min_periods / m.frequency);
+    m.note = fmt::format(
+        "the {:.3g} s after the skip hold {:.2g} periods of the {:.3g} Hz oscillation, fewer than "
+        "{:.3g} (min_periods): too short to tell whether it decays; hint: a run of at least "
+        "{:.3g} s after skip_time",
+        m.t_end - m.t_start, periods, m.frequency, o.min_periods, o.min_periods / m.frequency);
   } else if (!std::isfinite(m.frequency) && o.speed * (m.t_end - m.t_start) < o.max_wavelength) {
     m.verdict = HuntingVerdict::kNotAnalysed;
     m.verdict_basis = HuntingVerdictBasis::kNotAnalysed;
-    m.note = fmt::format("no full oscillation in the {:.3g} s after the skip, which cover only {:.3g} m of travel, "
-                         "less than the {:.3g} m (max_wavelength) a hunting cycle may need: too short to tell "
-                         "whether it decays; hint: a run of at least {:.3g} s after skip_time",
-                         m.t_end - m.t_start, o.speed * (m.t_end - m.t_start), o.max_wavelength,
-                         o.max_wavelength / o.speed);
+    m.note = fmt::format(
+        "no full oscillation in the {:.3g} s after the skip, which cover only {:.3g} m of travel, "
+        "less than the {:.3g} m (max_wavelength) a hunting cycle may need: too short to tell "
+        "whether it decays; hint: a run of at least {:.3g} s after skip_time",
+        m.t_end - m.t_start, o.speed * (m.t_end - m.t_start), o.max_wavelength, o.max_wavelength / o.speed);
   } else if (np < 3) {
     m.verdict_basis = HuntingVerdictBasis::kEnvelopeRmsRatio;
     if (rms_last * o.growth_ratio < rms_first) {
@@ -527,11 +529,10 @@ std::vector<double> Midline(std::span<const double> t, const std::vector<Hunting
 }
 }  // namespace
 
-HuntingMetrics AnalyseHunting(std::span<const double> t, std::span<const double> y,
-                              const HuntingAnalysisOptions& o) {
-  FERRO_THROW_UNLESS(t.size() == y.size(),
-                     fmt::format("hunting analysis: t and y differ in size; expected equal, got {} and {}",
-                                 t.size(), y.size()));
+HuntingMetrics AnalyseHunting(std::span<const double> t, std::span<const double> y, const HuntingAnalysisOptions& o) {
+  FERRO_THROW_UNLESS(
+      t.size() == y.size(),
+      fmt::format("hunting analysis: t and y differ in size; expected equal, got {} and {}", t.size(), y.size()));
   FERRO_THROW_UNLESS(o.skip_time >= 0.0 && std::isfinite(o.skip_time),
                      fmt::format("hunting analysis: skip_time: expected a number >= 0 in s, got {}", o.skip_time));
   FERRO_THROW_UNLESS(o.speed > 0.0 && std::isfinite(o.speed),
@@ -548,20 +549,20 @@ HuntingMetrics AnalyseHunting(std::span<const double> t, std::span<const double>
                      fmt::format("hunting analysis: sustained_decrement: expected > 0, got {}", o.sustained_decrement));
   FERRO_THROW_UNLESS(o.growth_ratio > 1.0,
                      fmt::format("hunting analysis: growth_ratio: expected > 1, got {}", o.growth_ratio));
-  FERRO_THROW_UNLESS(o.min_wavelength >= 0.0 && std::isfinite(o.min_wavelength),
-                     fmt::format("hunting analysis: min_wavelength: expected a number >= 0 in m, got {}",
-                                 o.min_wavelength));
+  FERRO_THROW_UNLESS(
+      o.min_wavelength >= 0.0 && std::isfinite(o.min_wavelength),
+      fmt::format("hunting analysis: min_wavelength: expected a number >= 0 in m, got {}", o.min_wavelength));
   FERRO_THROW_UNLESS(o.min_periods >= 0.0 && std::isfinite(o.min_periods),
                      fmt::format("hunting analysis: min_periods: expected a number >= 0, got {}", o.min_periods));
-  FERRO_THROW_UNLESS(o.max_wavelength >= 0.0 && std::isfinite(o.max_wavelength),
-                     fmt::format("hunting analysis: max_wavelength: expected a number >= 0 in m, got {}",
-                                 o.max_wavelength));
-  FERRO_THROW_UNLESS(o.quasi_static_length > 0.0 && std::isfinite(o.quasi_static_length),
-                     fmt::format("hunting analysis: quasi_static_length: expected a number > 0 in m, got {}",
-                                 o.quasi_static_length));
-  FERRO_THROW_UNLESS(o.quasi_static_threshold >= 0.0,
-                     fmt::format("hunting analysis: quasi_static_threshold: expected >= 0 m, got {}",
-                                 o.quasi_static_threshold));
+  FERRO_THROW_UNLESS(
+      o.max_wavelength >= 0.0 && std::isfinite(o.max_wavelength),
+      fmt::format("hunting analysis: max_wavelength: expected a number >= 0 in m, got {}", o.max_wavelength));
+  FERRO_THROW_UNLESS(
+      o.quasi_static_length > 0.0 && std::isfinite(o.quasi_static_length),
+      fmt::format("hunting analysis: quasi_static_length: expected a number > 0 in m, got {}", o.quasi_static_length));
+  FERRO_THROW_UNLESS(
+      o.quasi_static_threshold >= 0.0,
+      fmt::format("hunting analysis: quasi_static_threshold: expected >= 0 m, got {}", o.quasi_static_threshold));
   for (std::size_t i = 0; i < t.size(); ++i) {
     FERRO_THROW_UNLESS(std::isfinite(t[i]) && std::isfinite(y[i]),
                        fmt::format("hunting analysis: sample {} is not finite (t = {}, y = {})", i, t[i], y[i]));
@@ -576,9 +577,10 @@ HuntingMetrics AnalyseHunting(std::span<const double> t, std::span<const double>
   const std::size_t n = t.size() - i0;
   // Too short a record is the run's property, not a misuse: the message is for the user.
   if (n < static_cast<std::size_t>(kMinSamples))
-    throw Error(fmt::format("hunting analysis: {} samples after the skip time {} s; expected at least {} "
-                            "(hint: a longer run or a shorter skip_time)",
-                            n, o.skip_time, kMinSamples));
+    throw Error(
+        fmt::format("hunting analysis: {} samples after the skip time {} s; expected at least {} "
+                    "(hint: a longer run or a shorter skip_time)",
+                    n, o.skip_time, kMinSamples));
   const auto ts = t.subspan(i0), ys = y.subspan(i0);
 
   // The quasi-static (curving) part y_qs: first the moving average over L_qs of travel.
@@ -627,7 +629,8 @@ HuntingMetrics AnalyseHunting(std::span<const double> t, std::span<const double>
   const auto n_env = std::max<std::size_t>(2, static_cast<std::size_t>(kEnvelopeFraction * static_cast<double>(n)));
   m.quasi_static_max_abs = 0.0;
   m.quasi_static_end = 0.0;
-  for (std::size_t i = i0; i < t.size(); ++i) m.quasi_static_max_abs = std::max(m.quasi_static_max_abs, std::abs(qs[i]));
+  for (std::size_t i = i0; i < t.size(); ++i)
+    m.quasi_static_max_abs = std::max(m.quasi_static_max_abs, std::abs(qs[i]));
   for (std::size_t i = t.size() - n_env; i < t.size(); ++i) m.quasi_static_end += qs[i] / static_cast<double>(n_env);
   return m;
 }

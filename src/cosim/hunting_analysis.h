@@ -91,11 +91,11 @@ namespace ferro::cosim {
 
 /// What the hunting motion does after the skip time.
 enum class HuntingVerdict {
-  kDecaying,         ///< The oscillation dies out: stable at this speed.
-  kSustained,        ///< Constant amplitude: a limit cycle (flange contact) or neutral stability.
-  kGrowing,          ///< The amplitude grows: unstable at this speed.
-  kTooSmallToTell,   ///< The amplitude is below settled_amplitude: already settled.
-  kNotAnalysed,      ///< No verdict: the oscillation is not hunting or the record is too short (see the note).
+  kDecaying,        ///< The oscillation dies out: stable at this speed.
+  kSustained,       ///< Constant amplitude: a limit cycle (flange contact) or neutral stability.
+  kGrowing,         ///< The amplitude grows: unstable at this speed.
+  kTooSmallToTell,  ///< The amplitude is below settled_amplitude: already settled.
+  kNotAnalysed,     ///< No verdict: the oscillation is not hunting or the record is too short (see the note).
 };
 
 /// "decaying", "sustained", "growing", "too_small_to_tell", "not_analysed".
@@ -115,19 +115,22 @@ const char* ToString(HuntingVerdictBasis basis);
 
 /// Options of AnalyseHunting.
 struct HuntingAnalysisOptions {
-  double skip_time{1.0};             ///< Samples with t < t[0] + skip_time are ignored, s, ≥ 0.
-  double speed{0.0};                 ///< Running speed V for the wavelength, m/s, > 0.
-  double settled_amplitude{1e-5};    ///< Below this amplitude the motion is "settled", m, > 0.
-  double noise_threshold{1e-7};      ///< Absolute hysteresis band of the crossings, m, ≥ 0.
-  double noise_fraction{0.02};       ///< Relative band, in [0, 0.5): h = max(noise_threshold, noise_fraction·max|y − y_eq|, noise_sigmas·σ_n).
+  double skip_time{1.0};           ///< Samples with t < t[0] + skip_time are ignored, s, ≥ 0.
+  double speed{0.0};               ///< Running speed V for the wavelength, m/s, > 0.
+  double settled_amplitude{1e-5};  ///< Below this amplitude the motion is "settled", m, > 0.
+  double noise_threshold{1e-7};    ///< Absolute hysteresis band of the crossings, m, ≥ 0.
+  double noise_fraction{
+      0.02};  ///< Relative band, in [0, 0.5): h = max(noise_threshold, noise_fraction·max|y − y_eq|, noise_sigmas·σ_n).
   double noise_sigmas{5.0};          ///< Band in units of the estimated noise σ_n, ≥ 0.
   double sustained_decrement{0.02};  ///< |δ| per period below which the motion counts as sustained, > 0.
   double growth_ratio{1.5};          ///< Envelope ratio for records without a full cycle, > 1.
   double min_wavelength{2.0};        ///< λ = V/f below this is not hunting (rule 2a), m, ≥ 0.
   double min_periods{2.0};           ///< Periods 1/f the window must hold for a verdict (rule 2b), ≥ 0.
   double max_wavelength{50.0};       ///< Travel the window must cover when no oscillation is found (rule 2c), m, ≥ 0.
-  double quasi_static_length{50.0};  ///< Travel window L_qs of the quasi-static (curving) part's moving average, m, > 0.
-  double quasi_static_threshold{5e-4};  ///< Rise of the quasi-static part above which it is removed, m, ≥ 0 (+∞: never).
+  double quasi_static_length{
+      50.0};  ///< Travel window L_qs of the quasi-static (curving) part's moving average, m, > 0.
+  double quasi_static_threshold{
+      5e-4};  ///< Rise of the quasi-static part above which it is removed, m, ≥ 0 (+∞: never).
 };
 
 /// One extremum of y (relative to nothing: y is the raw value).
@@ -143,32 +146,32 @@ struct HuntingMetrics {
   HuntingVerdictBasis verdict_basis{HuntingVerdictBasis::kSettledAmplitude};  ///< The rule that decided.
   /// The σ the verdict was made from (decay_rate_late or decay_rate), 1/s; NaN for the bases without σ.
   double verdict_decay_rate{0.0};
-  double envelope_rms_ratio{0.0};  ///< RMS of y − y_eq over the last 20 % of the window / over the first 20 %, −.
-  std::string note{};              ///< Why there is no verdict (kNotAnalysed), else empty.
-  std::vector<HuntingPeak> peaks{};     ///< Extrema after the skip, in time order, alternating.
-  std::vector<double> crossings{};      ///< Times of the crossings of y_eq, s.
-  double equilibrium{0.0};              ///< y_eq, m.
-  double frequency{0.0};                ///< f from the least-squares fit of the crossings, Hz.
-  double frequency_zero_crossings{0.0}; ///< f = (n_c − 1)/(2 (t_last − t_first)) of the crossings, Hz.
-  double frequency_peaks{0.0};          ///< f from the first and last extremum, Hz.
-  double wavelength{0.0};               ///< V/f, m.
-  double decay_rate{0.0};               ///< σ from all extrema, 1/s (> 0 decays).
-  double decay_rate_late{0.0};          ///< σ from the later half of the extrema, 1/s.
-  double log_decrement{0.0};            ///< δ = σ/f (all extrema), −.
-  double damping_ratio{0.0};            ///< ζ = δ/√(4π² + δ²), −.
-  double amplitude_start{0.0};          ///< |p − y_eq| of the first extremum (or max |y − y_eq| in the first 20 %), m.
-  double amplitude_end{0.0};            ///< |p − y_eq| of the last extremum (or max |y − y_eq| in the last 20 %), m.
-  double max_abs{0.0};                  ///< max |y| after the skip, m.
-  double rms{0.0};                      ///< RMS of y − y_eq after the skip, m.
-  double noise_level{0.0};              ///< σ_n, white-noise estimate from the second differences, m.
-  double t_start{0.0};                  ///< First time analysed, s.
-  double t_end{0.0};                    ///< Last time analysed, s.
-  int n_samples{0};                     ///< Samples analysed.
+  double envelope_rms_ratio{0.0};    ///< RMS of y − y_eq over the last 20 % of the window / over the first 20 %, −.
+  std::string note{};                ///< Why there is no verdict (kNotAnalysed), else empty.
+  std::vector<HuntingPeak> peaks{};  ///< Extrema after the skip, in time order, alternating.
+  std::vector<double> crossings{};   ///< Times of the crossings of y_eq, s.
+  double equilibrium{0.0};           ///< y_eq, m.
+  double frequency{0.0};             ///< f from the least-squares fit of the crossings, Hz.
+  double frequency_zero_crossings{0.0};  ///< f = (n_c − 1)/(2 (t_last − t_first)) of the crossings, Hz.
+  double frequency_peaks{0.0};           ///< f from the first and last extremum, Hz.
+  double wavelength{0.0};                ///< V/f, m.
+  double decay_rate{0.0};                ///< σ from all extrema, 1/s (> 0 decays).
+  double decay_rate_late{0.0};           ///< σ from the later half of the extrema, 1/s.
+  double log_decrement{0.0};             ///< δ = σ/f (all extrema), −.
+  double damping_ratio{0.0};             ///< ζ = δ/√(4π² + δ²), −.
+  double amplitude_start{0.0};  ///< |p − y_eq| of the first extremum (or max |y − y_eq| in the first 20 %), m.
+  double amplitude_end{0.0};    ///< |p − y_eq| of the last extremum (or max |y − y_eq| in the last 20 %), m.
+  double max_abs{0.0};          ///< max |y| after the skip, m.
+  double rms{0.0};              ///< RMS of y − y_eq after the skip, m.
+  double noise_level{0.0};      ///< σ_n, white-noise estimate from the second differences, m.
+  double t_start{0.0};          ///< First time analysed, s.
+  double t_end{0.0};            ///< Last time analysed, s.
+  int n_samples{0};             ///< Samples analysed.
   /// The quasi-static (curving) part y_qs was removed: everything above except max_abs is of
   /// y − y_qs (file comment, "Quasi-static part"); false: of y itself, as on straight track.
   bool curving_offset_removed{false};
-  double quasi_static_max_abs{0.0};     ///< max |y_qs| after the skip (the moving average when not removed), m.
-  double quasi_static_end{0.0};         ///< Mean of y_qs over the last 20 % of the window, m.
+  double quasi_static_max_abs{0.0};  ///< max |y_qs| after the skip (the moving average when not removed), m.
+  double quasi_static_end{0.0};      ///< Mean of y_qs over the last 20 % of the window, m.
 };
 
 /// Analyses y(t) after the skip time (see the file comment for the method and the verdict).

@@ -138,9 +138,9 @@ LinearSystem BogieSystem(const BogieParameters& bp) {
 std::vector<LinearMode> CalcLinearModes(const LinearSystem& system, double speed) {
   DemandPositive(speed, "speed");
   const Eigen::Index n = system.M.rows();
-  FERRO_THROW_UNLESS(n > 0 && system.M.cols() == n && system.K.rows() == n && system.C0.rows() == n &&
-                         system.C1.rows() == n,
-                     "linear stability: M, C0, C1 and K must be square and of equal size");
+  FERRO_THROW_UNLESS(
+      n > 0 && system.M.cols() == n && system.K.rows() == n && system.C0.rows() == n && system.C1.rows() == n,
+      "linear stability: M, C0, C1 and K must be square and of equal size");
   // State x = [q, q̇]: ẋ = [[0, 1], [−M⁻¹K, −M⁻¹C(V)]] x.
   const Eigen::PartialPivLU<MatX> lu(system.M);
   MatX A = MatX::Zero(2 * n, 2 * n);
@@ -211,7 +211,7 @@ CriticalSpeedResult CalcLinearCriticalSpeed(const LinearSystem& system, double v
 }
 
 Eigen::Matrix<double, 5, 1> ConstrainedWheelsetQuartic(const WheelsetParameters& w, const PrimarySuspension& p,
-                                                        double speed) {
+                                                       double speed) {
   Check(w);
   Check(p);
   DemandPositive(speed, "speed");

@@ -39,13 +39,13 @@ double KlingelWavelength(double r0, double b, double conicity);
 
 /// One wheelset and its contact (the data of the linear model).
 struct WheelsetParameters {
-  double mass{1813.0};                ///< m, kg, > 0 (Manchester vehicle 1 [Iwnicki 1998], docs/vehicles.md §2).
-  double yaw_inertia{1120.0};         ///< I about the vertical axis, kg m², > 0.
-  double rolling_radius{0.46};        ///< r0, m, > 0.
-  double contact_half_distance{0.75}; ///< b, m, > 0.
-  double conicity{0.2};               ///< λ_e, −, > 0.
-  double f11{0.0};                    ///< Longitudinal creep coefficient per wheel G a b C11, N, > 0.
-  double f22{0.0};                    ///< Lateral creep coefficient per wheel G a b C22, N, > 0.
+  double mass{1813.0};                 ///< m, kg, > 0 (Manchester vehicle 1 [Iwnicki 1998], docs/vehicles.md §2).
+  double yaw_inertia{1120.0};          ///< I about the vertical axis, kg m², > 0.
+  double rolling_radius{0.46};         ///< r0, m, > 0.
+  double contact_half_distance{0.75};  ///< b, m, > 0.
+  double conicity{0.2};                ///< λ_e, −, > 0.
+  double f11{0.0};                     ///< Longitudinal creep coefficient per wheel G a b C11, N, > 0.
+  double f22{0.0};                     ///< Lateral creep coefficient per wheel G a b C22, N, > 0.
 };
 
 /// Primary suspension of one wheelset, both axleboxes together.
@@ -71,8 +71,8 @@ struct BogieParameters {
 
 /// M q̈ + (C0 + C1/V) q̇ + K q = 0: the creep damping is C1/V, the creep coupling is in K.
 struct LinearSystem {
-  MatX M{}, C0{}, C1{}, K{};             ///< (n × n)
-  std::vector<std::string> dofs{};       ///< DOF names, e.g. "ws1.y", "ws1.psi", "frame.y" (dim n)
+  MatX M{}, C0{}, C1{}, K{};        ///< (n × n)
+  std::vector<std::string> dofs{};  ///< DOF names, e.g. "ws1.y", "ws1.psi", "frame.y" (dim n)
 };
 
 /// The free wheelset (q = [y, ψ]).
@@ -103,23 +103,23 @@ std::vector<LinearMode> CalcLinearModes(const LinearSystem& system, double speed
 LinearMode CalcHuntingMode(const LinearSystem& system, double speed);
 
 struct CriticalSpeedResult {
-  bool found{false};        ///< A crossing of max Re s = 0 was found in [v_min, v_max].
-  double speed{0.0};        ///< V_c, m/s (v_min if unstable already there, v_max if stable to the end).
-  double frequency{0.0};    ///< Of the least-damped mode at V_c, Hz.
-  double wavelength{0.0};   ///< m.
+  bool found{false};       ///< A crossing of max Re s = 0 was found in [v_min, v_max].
+  double speed{0.0};       ///< V_c, m/s (v_min if unstable already there, v_max if stable to the end).
+  double frequency{0.0};   ///< Of the least-damped mode at V_c, Hz.
+  double wavelength{0.0};  ///< m.
   bool unstable_at_v_min{false};
 };
 
 /// Critical speed: the lowest V in [v_min, v_max] at which the largest real part of the
 /// eigenvalues crosses zero, by a scan of n_scan speeds followed by bisection to tolerance tol.
 /// @throws ferro::Error if 0 < v_min < v_max, tol > 0 and n_scan ≥ 2 do not hold.
-CriticalSpeedResult CalcLinearCriticalSpeed(const LinearSystem& system, double v_min, double v_max,
-                                            double tol = 1e-4, int n_scan = 200);
+CriticalSpeedResult CalcLinearCriticalSpeed(const LinearSystem& system, double v_min, double v_max, double tol = 1e-4,
+                                            int n_scan = 200);
 
 /// Coefficients a4 … a0 of the characteristic quartic of the constrained wheelset (dim 5, a[0] = a4):
 /// (m s² + (c_y + 2f22/V) s + k_y)(I s² + (c_ψ + 2 f11 b²/V) s + k_ψ) + 4 f11 f22 b λ_e / r0.
 Eigen::Matrix<double, 5, 1> ConstrainedWheelsetQuartic(const WheelsetParameters& w, const PrimarySuspension& p,
-                                                        double speed);
+                                                       double speed);
 /// Hurwitz determinant Δ3 = a3 a2 a1 − a4 a1² − a3² a0 of that quartic: with every a_i > 0 the
 /// wheelset is stable iff Δ3 > 0.
 double ConstrainedWheelsetHurwitz(const WheelsetParameters& w, const PrimarySuspension& p, double speed);

@@ -52,10 +52,10 @@ enum Counter : int { kRequest = 0, kResponse = 1 };
 struct ChannelHeader {
   std::uint64_t magic{};
   std::uint32_t version{};
-  std::uint32_t header_bytes{};   // offset of the request buffer
-  std::uint64_t file_bytes{};     // total size of the file
-  std::int32_t max_request{};     // capacity of the request buffer, doubles
-  std::int32_t max_response{};    // capacity of the response buffer, doubles
+  std::uint32_t header_bytes{};  // offset of the request buffer
+  std::uint64_t file_bytes{};    // total size of the file
+  std::int32_t max_request{};    // capacity of the request buffer, doubles
+  std::int32_t max_response{};   // capacity of the response buffer, doubles
   std::uint64_t response_offset{};
   std::int32_t creator_pid{};
   std::atomic<std::int32_t> opener_pid{0};
@@ -70,10 +70,9 @@ struct ChannelHeader {
   alignas(kCacheLine) std::atomic<std::uint64_t> counter[2]{};  // requests, responses posted
   alignas(kCacheLine) std::atomic<std::uint32_t> waiters[2]{};  // ends blocked on counter[i]
   bip::interprocess_mutex mutex;
-  bip::interprocess_condition posted[2];                        // counter[i] advanced
+  bip::interprocess_condition posted[2];  // counter[i] advanced
 };
-static_assert(std::atomic<std::uint64_t>::is_always_lock_free &&
-                  std::atomic<std::uint32_t>::is_always_lock_free &&
+static_assert(std::atomic<std::uint64_t>::is_always_lock_free && std::atomic<std::uint32_t>::is_always_lock_free &&
                   std::atomic<std::int32_t>::is_always_lock_free,
               "the channel needs address-free atomics to share them between processes");
 
@@ -132,13 +131,12 @@ std::string Errno() { return std::strerror(errno); }
 ChannelHeader* Header(void* base) { return static_cast<ChannelHeader*>(base); }
 
 void ValidateOptions(const MappedChannelOptions& o, const std::string& path) {
-  if (!(o.timeout > 0.0))
-    Fail(path, fmt::format("timeout: expected a number > 0 in s, got {}", o.timeout));
+  if (!(o.timeout > 0.0)) Fail(path, fmt::format("timeout: expected a number > 0 in s, got {}", o.timeout));
   if (!(o.spin_time >= 0.0 && o.spin_time <= 1e-2))
     Fail(path, fmt::format("spin_time: expected a number in [0, 0.01] s, got {}", o.spin_time));
   if (!(o.liveness_period > 0.0 && o.liveness_period <= o.timeout))
-    Fail(path, fmt::format("liveness_period: expected a number in (0, timeout = {}] s, got {}",
-                           o.timeout, o.liveness_period));
+    Fail(path, fmt::format("liveness_period: expected a number in (0, timeout = {}] s, got {}", o.timeout,
+                           o.liveness_period));
 }
 
 }  // namespace
@@ -190,11 +188,10 @@ MappedChannel MappedChannel::Create(const std::string& path, int max_request, in
                                     const MappedChannelOptions& options) {
   ValidateOptions(options, path);
   if (max_request < 0 || max_request > kMaxCapacity)
-    Fail(path, fmt::format("max_request: expected a number of doubles in [0, {}], got {}",
-                           kMaxCapacity, max_request));
+    Fail(path, fmt::format("max_request: expected a number of doubles in [0, {}], got {}", kMaxCapacity, max_request));
   if (max_response < 0 || max_response > kMaxCapacity)
-    Fail(path, fmt::format("max_response: expected a number of doubles in [0, {}], got {}",
-                           kMaxCapacity, max_response));
+    Fail(path,
+         fmt::format("max_response: expected a number of doubles in [0, {}], got {}", kMaxCapacity, max_response));
   const Layout layout = ComputeLayout(max_request, max_response);
 
   // 1. Build the channel under a temporary name so that an opener never maps it half-written.
@@ -241,11 +238,9 @@ MappedChannel MappedChannel::Create(const std::string& path, int max_request, in
   return MappedChannel(path, std::move(region), true, options);
 }
 
-MappedChannel MappedChannel::Open(const std::string& path, double timeout_s,
-                                  const MappedChannelOptions& options) {
+MappedChannel MappedChannel::Open(const std::string& path, double timeout_s, const MappedChannelOptions& options) {
   ValidateOptions(options, path);
-  if (!(timeout_s > 0.0))
-    Fail(path, fmt::format("open timeout: expected a number > 0 in s, got {}", timeout_s));
+  if (!(timeout_s > 0.0)) Fail(path, fmt::format("open timeout: expected a number > 0 in s, got {}", timeout_s));
 
   // 1. Wait for the file (the creator may still be starting up).
   const auto deadline = Clock::now() + std::chrono::duration<double>(timeout_s);
@@ -255,7 +250,8 @@ MappedChannel MappedChannel::Open(const std::string& path, double timeout_s,
     if (errno != ENOENT) Fail(path, fmt::format("cannot stat the file: {}", Errno()));
     if (Clock::now() >= deadline)
       Fail(path, fmt::format("no channel file appeared within {} s; is the peer program running "
-                             "and writing to this path?", timeout_s));
+                             "and writing to this path?",
+                             timeout_s));
     std::this_thread::sleep_for(pause);
     pause = std::min(pause * 2, std::chrono::microseconds(20000));
   }
@@ -263,8 +259,8 @@ MappedChannel MappedChannel::Open(const std::string& path, double timeout_s,
   // 2. Map it and check that it is a channel of this version, with a consistent size.
   const auto size = static_cast<std::size_t>(st.st_size);
   if (size < sizeof(ChannelHeader))
-    Fail(path, fmt::format("not a Ferro channel file: {} bytes, smaller than the {}-byte header",
-                           size, sizeof(ChannelHeader)));
+    Fail(path, fmt::format("not a Ferro channel file: {} bytes, smaller than the {}-byte header", size,
+                           sizeof(ChannelHeader)));
   bip::mapped_region region;
   try {
     bip::file_mapping mapping(path.c_str(), bip::read_write);
@@ -275,26 +271,25 @@ MappedChannel MappedChannel::Open(const std::string& path, double timeout_s,
   auto* h = Header(region.get_address());
   if (h->magic != kMagic)
     Fail(path, fmt::format("not a Ferro channel file (magic 0x{:016x}, expected 0x{:016x}); "
-                           "hint: remove it or choose another path", h->magic, kMagic));
+                           "hint: remove it or choose another path",
+                           h->magic, kMagic));
   if (h->version != kVersion)
     Fail(path, fmt::format("channel layout version {}, expected {}; hint: both programs must be "
-                           "the same Ferro build", h->version, kVersion));
+                           "the same Ferro build",
+                           h->version, kVersion));
   const Layout layout = ComputeLayout(h->max_request, h->max_response);
   if (h->max_request < 0 || h->max_response < 0 || h->file_bytes != layout.file_bytes ||
       h->header_bytes != layout.header_bytes || h->response_offset != layout.response_offset ||
       region.get_size() < layout.file_bytes)
     Fail(path, fmt::format("corrupt channel header: capacities {} and {} doubles need {} bytes, "
                            "the header says {} and the file has {}",
-                           h->max_request, h->max_response, layout.file_bytes, h->file_bytes,
-                           region.get_size()));
+                           h->max_request, h->max_response, layout.file_bytes, h->file_bytes, region.get_size()));
 
   // 3. Refuse a stale file (creator gone) and a channel somebody else already uses.
   if (h->creator_state.load() == kClosedState)
-    Fail(path, fmt::format("stale channel: closed by its creator (pid {}); hint: remove it",
-                           h->creator_pid));
+    Fail(path, fmt::format("stale channel: closed by its creator (pid {}); hint: remove it", h->creator_pid));
   if (!ProcessAlive(h->creator_pid))
-    Fail(path, fmt::format("stale channel: its creator (pid {}) has exited; hint: remove it",
-                           h->creator_pid));
+    Fail(path, fmt::format("stale channel: its creator (pid {}) has exited; hint: remove it", h->creator_pid));
   std::int32_t expected = 0;
   const auto me = static_cast<std::int32_t>(::getpid());
   if (!h->opener_pid.compare_exchange_strong(expected, me))
@@ -311,7 +306,8 @@ void MappedChannel::CheckPeer(const char* what, std::uint64_t target) const {
   const int peer = creator_ ? h->opener_pid.load() : h->creator_pid;
   if (!ProcessAlive(peer))
     Fail(path_, fmt::format("the peer process (pid {}) exited while this end (pid {}) was waiting "
-                            "for {} #{}", peer, ::getpid(), what, target));
+                            "for {} #{}",
+                            peer, ::getpid(), what, target));
 }
 
 void MappedChannel::Publish(int which, std::uint64_t value) {
@@ -320,7 +316,8 @@ void MappedChannel::Publish(int which, std::uint64_t value) {
     bip::scoped_lock<bip::interprocess_mutex> lock(h->mutex, AbsTimeIn(options_.timeout));
     if (!lock.owns())
       Fail(path_, fmt::format("could not lock the channel within {} s to post message #{}; the "
-                              "peer died holding it?", options_.timeout, value));
+                              "peer died holding it?",
+                              options_.timeout, value));
     h->counter[which].store(value, std::memory_order_seq_cst);
     h->posted[which].notify_one();
     return;
@@ -332,7 +329,8 @@ void MappedChannel::Publish(int which, std::uint64_t value) {
     bip::scoped_lock<bip::interprocess_mutex> lock(h->mutex, AbsTimeIn(options_.timeout));
     if (!lock.owns())
       Fail(path_, fmt::format("could not lock the channel within {} s to post message #{}; the "
-                              "peer died holding it?", options_.timeout, value));
+                              "peer died holding it?",
+                              options_.timeout, value));
     h->posted[which].notify_one();
   }
 }
@@ -380,7 +378,8 @@ bool MappedChannel::WaitFor(int which, std::uint64_t target, const char* what) {
   bip::scoped_lock<bip::interprocess_mutex> lock(h->mutex, AbsTimeIn(options_.timeout));
   if (!lock.owns())
     Fail(path_, fmt::format("could not lock the channel within {} s while waiting for {} #{}; "
-                            "the peer died holding it?", options_.timeout, what, target));
+                            "the peer died holding it?",
+                            options_.timeout, what, target));
   struct WaiterGuard {
     std::atomic<std::uint32_t>& w;
     explicit WaiterGuard(std::atomic<std::uint32_t>& x) : w(x) { w.fetch_add(1, std::memory_order_seq_cst); }
@@ -392,24 +391,25 @@ bool MappedChannel::WaitFor(int which, std::uint64_t target, const char* what) {
     if (Clock::now() >= deadline)
       Fail(path_, fmt::format("no answer from the peer within {} s while waiting for {} #{}; "
                               "hint: the peer is stuck or much slower than expected, or raise "
-                              "the timeout", options_.timeout, what, target));
+                              "the timeout",
+                              options_.timeout, what, target));
     // The peer's pid is only looked at after a quiet liveness period (it costs system calls).
-    if (!h->posted[which].timed_wait(lock, AbsTimeIn(options_.liveness_period)))
-      CheckPeer(what, target);
+    if (!h->posted[which].timed_wait(lock, AbsTimeIn(options_.liveness_period))) CheckPeer(what, target);
   }
 }
 
-void MappedChannel::Call(int tag, const double* request, int n_request, double* response,
-                         int n_response) {
+void MappedChannel::Call(int tag, const double* request, int n_request, double* response, int n_response) {
   if (closed_ || base() == nullptr) Fail(path_, "Call on a closed channel");
   ChannelHeader* h = Header(base());
   if (tag < 0) Fail(path_, fmt::format("Call: tag must be >= 0, got {}", tag));
   if (n_request < 0 || n_request > h->max_request)
     Fail(path_, fmt::format("Call: request size expected in [0, {}] doubles (the declared "
-                            "max_request), got {}", h->max_request, n_request));
+                            "max_request), got {}",
+                            h->max_request, n_request));
   if (n_response < 0 || n_response > h->max_response)
     Fail(path_, fmt::format("Call: response size expected in [0, {}] doubles (the declared "
-                            "max_response), got {}", h->max_response, n_response));
+                            "max_response), got {}",
+                            h->max_response, n_response));
   if (pending_reply_) Fail(path_, "Call while a received request awaits its Reply");
 
   auto* buffer = reinterpret_cast<double*>(static_cast<char*>(base()) + h->header_bytes);
@@ -420,21 +420,18 @@ void MappedChannel::Call(int tag, const double* request, int n_request, double* 
   ++seq_;
   Publish(kRequest, seq_);
   if (!WaitFor(kResponse, seq_, "the response to request"))
-    Fail(path_, fmt::format("the peer closed the channel before answering request #{} (tag {})",
-                            seq_, tag));
+    Fail(path_, fmt::format("the peer closed the channel before answering request #{} (tag {})", seq_, tag));
   if (h->n_response != n_response)
     Fail(path_, fmt::format("response to request #{} (tag {}): expected {} doubles, the peer "
-                            "replied {}", seq_, tag, n_response, h->n_response));
-  const auto* reply = reinterpret_cast<const double*>(static_cast<const char*>(base()) +
-                                                      h->response_offset);
-  if (n_response > 0)
-    std::memcpy(response, reply, sizeof(double) * static_cast<std::size_t>(n_response));
+                            "replied {}",
+                            seq_, tag, n_response, h->n_response));
+  const auto* reply = reinterpret_cast<const double*>(static_cast<const char*>(base()) + h->response_offset);
+  if (n_response > 0) std::memcpy(response, reply, sizeof(double) * static_cast<std::size_t>(n_response));
 }
 
 int MappedChannel::Receive(double* request, int max_request, int* n_request) {
   if (closed_ || base() == nullptr) Fail(path_, "Receive on a closed channel");
-  if (pending_reply_)
-    Fail(path_, fmt::format("Receive before replying to request #{}", seq_ + 1));
+  if (pending_reply_) Fail(path_, fmt::format("Receive before replying to request #{}", seq_ + 1));
   ChannelHeader* h = Header(base());
   if (!WaitFor(kRequest, seq_ + 1, "request")) {
     *n_request = 0;
@@ -445,8 +442,7 @@ int MappedChannel::Receive(double* request, int max_request, int* n_request) {
     Fail(path_, fmt::format("Receive: request #{} (tag {}) holds {} doubles, more than the "
                             "receive buffer ({}) or the declared max_request ({})",
                             seq_ + 1, h->tag, n, max_request, h->max_request));
-  const auto* buffer = reinterpret_cast<const double*>(static_cast<const char*>(base()) +
-                                                       h->header_bytes);
+  const auto* buffer = reinterpret_cast<const double*>(static_cast<const char*>(base()) + h->header_bytes);
   if (n > 0) std::memcpy(request, buffer, sizeof(double) * static_cast<std::size_t>(n));
   *n_request = n;
   pending_reply_ = true;
@@ -459,10 +455,10 @@ void MappedChannel::Reply(const double* response, int n_response) {
   ChannelHeader* h = Header(base());
   if (n_response < 0 || n_response > h->max_response)
     Fail(path_, fmt::format("Reply: response size expected in [0, {}] doubles (the declared "
-                            "max_response), got {}", h->max_response, n_response));
+                            "max_response), got {}",
+                            h->max_response, n_response));
   auto* reply = reinterpret_cast<double*>(static_cast<char*>(base()) + h->response_offset);
-  if (n_response > 0)
-    std::memcpy(reply, response, sizeof(double) * static_cast<std::size_t>(n_response));
+  if (n_response > 0) std::memcpy(reply, response, sizeof(double) * static_cast<std::size_t>(n_response));
   h->n_response = n_response;
   const int expected = h->n_response_expected;
   pending_reply_ = false;
@@ -470,8 +466,8 @@ void MappedChannel::Reply(const double* response, int n_response) {
   // Publish even a wrong size, so that the caller fails at once with its own message.
   Publish(kResponse, seq_);
   if (n_response != expected)
-    Fail(path_, fmt::format("Reply to request #{} (tag {}): the caller expects {} doubles, got {}",
-                            seq_, h->tag, expected, n_response));
+    Fail(path_, fmt::format("Reply to request #{} (tag {}): the caller expects {} doubles, got {}", seq_, h->tag,
+                            expected, n_response));
 }
 
 void MappedChannel::Close() {

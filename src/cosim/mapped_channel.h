@@ -79,8 +79,7 @@ class MappedChannel {
   ///         (bad magic), has another layout version or a size inconsistent with its header; if
   ///         its creator has closed it or exited (a stale file from an earlier run); or if
   ///         another process has already opened it.
-  static MappedChannel Open(const std::string& path, double timeout_s,
-                            const MappedChannelOptions& options = {});
+  static MappedChannel Open(const std::string& path, double timeout_s, const MappedChannelOptions& options = {});
 
   MappedChannel(MappedChannel&& other) noexcept;
   MappedChannel& operator=(MappedChannel&& other) noexcept;
@@ -139,7 +138,7 @@ class MappedChannel {
   bool pending_reply_{false};  // server: a request was received and not yet replied to
   std::uint64_t seq_{0};       // round trips completed by this end
   MappedChannelOptions options_{};
-  double spin_budget_{0.0};    // adaptive spin window, s, in [min(1 µs, spin_time), spin_time]
+  double spin_budget_{0.0};         // adaptive spin window, s, in [min(1 µs, spin_time), spin_time]
   std::uint32_t blocked_waits_{0};  // consecutive waits that did not end while spinning
 };
 

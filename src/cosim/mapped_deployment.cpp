@@ -145,9 +145,10 @@ ExchangeTag MappedTrack::ServeOne(VehicleSide* vehicle, ExchangeBuffers* x) {
   int n = 0;
   const int tag = channel_->Receive(request_.data(), MaxExchangeRequest(), &n);
   if (tag == MappedChannel::kPeerClosed)
-    throw NumericalError(fmt::format("the track program closed the exchange '{}' before the end of the run (see its "
-                                     "log, track-server.log, next to the results)",
-                                     channel_->path()));
+    throw NumericalError(
+        fmt::format("the track program closed the exchange '{}' before the end of the run (see its "
+                    "log, track-server.log, next to the results)",
+                    channel_->path()));
   switch (static_cast<ExchangeTag>(tag)) {
     case ExchangeTag::kInitialLoads: {
       vehicle->InitialLoads(x);
@@ -180,8 +181,7 @@ ExchangeTag MappedTrack::ServeOne(VehicleSide* vehicle, ExchangeBuffers* x) {
       vehicle->EndStep(*x);
       channel_->Reply(response_.data(), 0);
       break;
-    default:
-      throw NumericalError(fmt::format("exchange '{}': unexpected message tag {}", channel_->path(), tag));
+    default: throw NumericalError(fmt::format("exchange '{}': unexpected message tag {}", channel_->path(), tag));
   }
   return static_cast<ExchangeTag>(tag);
 }

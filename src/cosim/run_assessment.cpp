@@ -145,13 +145,18 @@ void RunHistoryRecorder::RestoreState(const std::string& prefix, const StateArch
   const Eigen::Index size = a.Integer(prefix + "size");
   if (size > h.capacity()) Grow(&h, size);
   const std::vector<double>& t = a.Doubles(prefix + "t_s");
-  FERRO_THROW_UNLESS(static_cast<Eigen::Index>(t.size()) == size, "checkpoint: the run history's times and rows differ");
+  FERRO_THROW_UNLESS(static_cast<Eigen::Index>(t.size()) == size,
+                     "checkpoint: the run history's times and rows differ");
   for (Eigen::Index i = 0; i < size; ++i) h.t_s[i] = t[static_cast<size_t>(i)];
-  const std::array<std::pair<const char*, MatX*>, 5> columns = {
-      {{"s_m", &h.s_m}, {"y_n", &h.y_n}, {"q_n", &h.q_n}, {"floor_m_s2", &h.floor_m_s2}, {"bogie_m_s2", &h.bogie_m_s2}}};
+  const std::array<std::pair<const char*, MatX*>, 5> columns = {{{"s_m", &h.s_m},
+                                                                 {"y_n", &h.y_n},
+                                                                 {"q_n", &h.q_n},
+                                                                 {"floor_m_s2", &h.floor_m_s2},
+                                                                 {"bogie_m_s2", &h.bogie_m_s2}}};
   for (const auto& [key, m] : columns) {
     const Eigen::Index rows = a.GetMatrixRows(prefix + key, m);
-    FERRO_THROW_UNLESS(rows == size, fmt::format("checkpoint: the run history's '{}' has {} rows, expected {}", key, rows, size));
+    FERRO_THROW_UNLESS(rows == size,
+                       fmt::format("checkpoint: the run history's '{}' has {} rows, expected {}", key, rows, size));
   }
   // The curving and ÿ+-over-axle histories; a checkpoint written before they were recorded has
   // none: NaN rows, which the curving table skips (it starts where the resumed run does) and
@@ -166,7 +171,8 @@ void RunHistoryRecorder::RestoreState(const std::string& prefix, const StateArch
       continue;
     }
     const Eigen::Index rows = a.GetMatrixRows(prefix + key, m);
-    FERRO_THROW_UNLESS(rows == size, fmt::format("checkpoint: the run history's '{}' has {} rows, expected {}", key, rows, size));
+    FERRO_THROW_UNLESS(rows == size,
+                       fmt::format("checkpoint: the run history's '{}' has {} rows, expected {}", key, rows, size));
   }
   h.size = size;
 }
@@ -282,8 +288,9 @@ RunAssessmentInput MakeRunAssessmentInput(const CoupledModel& model, const RunPa
     const double s_mid = 0.5 * (a + b);
     const Eigen::Isometry3d X_WT = ref.FrameAt(s_mid);
     const Mat3& R_WT = X_WT.linear();
-    const Vec3 dt_ds = (ref.FrameAt(s_mid + 0.5 * kStepM).linear().col(0) -
-                        ref.FrameAt(s_mid - 0.5 * kStepM).linear().col(0)) / kStepM;
+    const Vec3 dt_ds =
+        (ref.FrameAt(s_mid + 0.5 * kStepM).linear().col(0) - ref.FrameAt(s_mid - 0.5 * kStepM).linear().col(0)) /
+        kStepM;
     in.has_arc = true;
     in.arc_s_begin_m = a;
     in.arc_s_end_m = b;
@@ -328,9 +335,10 @@ CurvingAssessment AssessCurving(const RunHistory& h, const RunAssessmentInput& i
   }
   const double length = lo >= 0 && hi > lo ? h.s_m(hi, 0) - h.s_m(lo, 0) : 0.0;
   if (length < o.en14363.sliding.window_m) {
-    c.note = fmt::format("the vehicle is on the arc (s {:.0f}–{:.0f} m, R = {:.0f} m) for {:.1f} m after skip_time; "
-                         "the curving table needs {} m (a longer run, or a start nearer the arc)",
-                         in.arc_s_begin_m, in.arc_s_end_m, in.arc_radius_m, length, o.en14363.sliding.window_m);
+    c.note = fmt::format(
+        "the vehicle is on the arc (s {:.0f}–{:.0f} m, R = {:.0f} m) for {:.1f} m after skip_time; "
+        "the curving table needs {} m (a longer run, or a start nearer the arc)",
+        in.arc_s_begin_m, in.arc_s_end_m, in.arc_radius_m, length, o.en14363.sliding.window_m);
     return c;
   }
   c.evaluated = true;
@@ -376,9 +384,9 @@ RunAssessment AssessRun(const RunHistory& h, const RunAssessmentInput& in, const
   const Eigen::Index n_axles = h.s_m.cols();
   const Eigen::Index n_bogies = h.bogie_m_s2.cols() / 2;
   FERRO_THROW_UNLESS(in.speed_m_s > 0.0, fmt::format("expected a speed > 0 m/s, got {}", in.speed_m_s));
-  FERRO_THROW_UNLESS(static_cast<Eigen::Index>(in.static_wheel_loads.size()) == n_wheels,
-                     fmt::format("expected {} static wheel loads (one per wheel), got {}", n_wheels,
-                                 in.static_wheel_loads.size()));
+  FERRO_THROW_UNLESS(
+      static_cast<Eigen::Index>(in.static_wheel_loads.size()) == n_wheels,
+      fmt::format("expected {} static wheel loads (one per wheel), got {}", n_wheels, in.static_wheel_loads.size()));
   RunAssessment r;
   r.curve_radius_m = in.min_curve_radius_m;
   // 1. The section: the frames at or after skip_time.
@@ -403,8 +411,8 @@ RunAssessment AssessRun(const RunHistory& h, const RunAssessmentInput& in, const
     for (Eigen::Index w = 0; w < n_wheels; ++w) {
       WheelRunAssessment wr;
       const double q0 = in.static_wheel_loads[static_cast<size_t>(w)];
-      wr.forces = a::AssessWheel(fs, travelled, seg(h.y_n.col(w)), seg(h.q_n.col(w)), in.min_curve_radius_m,
-                                 o.en14363, &mean, &q_filtered);
+      wr.forces = a::AssessWheel(fs, travelled, seg(h.y_n.col(w)), seg(h.q_n.col(w)), in.min_curve_radius_m, o.en14363,
+                                 &mean, &q_filtered);
       if (r.y_over_q_2m.size() == 0) r.y_over_q_2m.resize(mean.size(), n_wheels);
       r.y_over_q_2m.col(w) = mean;
       wr.limits = a::TrackLoadingLimits(q0, in.speed_m_s);
@@ -414,25 +422,27 @@ RunAssessment AssessRun(const RunHistory& h, const RunAssessmentInput& in, const
       wr.y_qst_pass = std::abs(wr.forces.y_qst_n) <= wr.limits.y_qst_n;
       wr.q_qst_pass = wr.forces.q_qst_n <= wr.limits.q_qst_n;
       wr.unloading_pass = wr.max_unloading <= o.unloading_limit;
-      r.all_pass = r.all_pass && wr.forces.y_over_q_pass && wr.q_max_pass && wr.y_qst_pass && wr.q_qst_pass &&
-                   wr.unloading_pass;
+      r.all_pass =
+          r.all_pass && wr.forces.y_over_q_pass && wr.q_max_pass && wr.y_qst_pass && wr.q_qst_pass && wr.unloading_pass;
       // The unfiltered load's rate of change between frames (the chatter indicator): its r.m.s.
       // over consecutive windows of kChatterWindow, the largest of them; a remainder shorter
       // than a window is covered by the window that ends with the section (the whole section
       // when it is shorter than one window).
       const VecX rate = (seg(h.q_n.col(w)).tail(n - 1) - seg(h.q_n.col(w)).head(n - 1)) * fs;
-      const Eigen::Index per_window = std::min(rate.size(), std::max<Eigen::Index>(2, std::llround(kChatterWindow * fs)));
+      const Eigen::Index per_window =
+          std::min(rate.size(), std::max<Eigen::Index>(2, std::llround(kChatterWindow * fs)));
       VecX block_rms(rate.size() / per_window);
       a::CalcBlockRms(rate, per_window, block_rms);
       wr.q_rate_rms = block_rms.maxCoeff();
       if (rate.size() % per_window != 0)
-        wr.q_rate_rms = std::max(wr.q_rate_rms, rate.tail(per_window).norm() / std::sqrt(static_cast<double>(per_window)));
+        wr.q_rate_rms =
+            std::max(wr.q_rate_rms, rate.tail(per_window).norm() / std::sqrt(static_cast<double>(per_window)));
       wr.chatter = wr.q_rate_rms > kChatterRate * q0;
       r.wheels.push_back(wr);
     }
     for (Eigen::Index k = 0; k < n_axles; ++k) {
-      const double p = in.static_wheel_loads[static_cast<size_t>(2 * k)] +
-                       in.static_wheel_loads[static_cast<size_t>(2 * k + 1)];
+      const double p =
+          in.static_wheel_loads[static_cast<size_t>(2 * k)] + in.static_wheel_loads[static_cast<size_t>(2 * k + 1)];
       const VecX sum_y = seg(h.y_n.col(2 * k)) + seg(h.y_n.col(2 * k + 1));
       const a::AxleAssessment ax = a::AssessAxle(fs, travelled, sum_y, p, o.track_shift_alpha, o.en14363, &mean);
       if (r.sum_y_2m_n.size() == 0) r.sum_y_2m_n.resize(mean.size(), n_axles);
@@ -444,13 +454,15 @@ RunAssessment AssessRun(const RunHistory& h, const RunAssessmentInput& in, const
     r.window_distance_m.resize(m);
     r.window_t_s.resize(m);
     for (Eigen::Index k = 0; k < m; ++k) {
-      r.window_distance_m[k] = travelled[0] + 0.5 * o.en14363.sliding.window_m + static_cast<double>(k) * o.en14363.sliding.step_m;
+      r.window_distance_m[k] =
+          travelled[0] + 0.5 * o.en14363.sliding.window_m + static_cast<double>(k) * o.en14363.sliding.step_m;
       r.window_t_s[k] = r.window_distance_m[k] / in.speed_m_s;
     }
   } else {
-    r.notes.push_back(fmt::format("EN 14363 forces not assessed: the section is {:.2f} m, shorter than the {} m "
-                                  "sliding window",
-                                  r.section_length_m, o.en14363.sliding.window_m));
+    r.notes.push_back(
+        fmt::format("EN 14363 forces not assessed: the section is {:.2f} m, shorter than the {} m "
+                    "sliding window",
+                    r.section_length_m, o.en14363.sliding.window_m));
   }
 
   // 3. EN 14363 accelerations: car body over the bogies (ÿ*, z̈*), bogie frames (ÿ+, z̈+).
@@ -482,19 +494,19 @@ RunAssessment AssessRun(const RunHistory& h, const RunAssessmentInput& in, const
   // 3a. The instability criterion (normal method: ΣY per axle; simplified: ÿ+ over each axle).
   if (r.section_length_m >= o.en14363.stability.sliding.window_m) {
     for (Eigen::Index k = 0; k < n_axles; ++k) {
-      const double p = in.static_wheel_loads[static_cast<size_t>(2 * k)] +
-                       in.static_wheel_loads[static_cast<size_t>(2 * k + 1)];
+      const double p =
+          in.static_wheel_loads[static_cast<size_t>(2 * k)] + in.static_wheel_loads[static_cast<size_t>(2 * k + 1)];
       const VecX sum_y = seg(h.y_n.col(2 * k)) + seg(h.y_n.col(2 * k + 1));
-      r.axle_stability.push_back(a::AssessStability(fs, travelled, sum_y,
-                                                    a::TrackShiftForceRmsLimit(p, o.track_shift_alpha),
-                                                    o.en14363.stability));
+      r.axle_stability.push_back(a::AssessStability(
+          fs, travelled, sum_y, a::TrackShiftForceRmsLimit(p, o.track_shift_alpha), o.en14363.stability));
       a::StabilityAssessment frame;
       const int b = k < static_cast<Eigen::Index>(in.axle_bogie.size()) ? in.axle_bogie[static_cast<size_t>(k)] : -1;
       const double mass = b >= 0 ? in.bogie_masses.at(static_cast<size_t>(b)) : 0.0;
       if (b >= 0 && mass >= a::kBogieMassWithoutYPlusLimitKg) {
-        r.notes.push_back(fmt::format("EN 14363 simplified stability not assessed over axle {}: its bogie frame's mass "
-                                      "{:.0f} kg leaves no ÿ+ limit (12 − m+/5 ≤ 0)",
-                                      k, mass));
+        r.notes.push_back(
+            fmt::format("EN 14363 simplified stability not assessed over axle {}: its bogie frame's mass "
+                        "{:.0f} kg leaves no ÿ+ limit (12 − m+/5 ≤ 0)",
+                        k, mass));
       } else if (b >= 0 && k < h.bogie_over_axle_m_s2.cols() && seg(h.bogie_over_axle_m_s2.col(k)).allFinite()) {
         frame = a::AssessStability(fs, travelled, seg(h.bogie_over_axle_m_s2.col(k)),
                                    a::BogieFrameAccelerationRmsLimit(mass), o.en14363.stability);
@@ -503,9 +515,10 @@ RunAssessment AssessRun(const RunHistory& h, const RunAssessmentInput& in, const
       r.all_pass = r.all_pass && r.axle_stability.back().pass && frame.pass;
     }
   } else {
-    r.notes.push_back(fmt::format("EN 14363 stability not assessed: the section is {:.1f} m, shorter than the {} m "
-                                  "sliding r.m.s. window",
-                                  r.section_length_m, o.en14363.stability.sliding.window_m));
+    r.notes.push_back(
+        fmt::format("EN 14363 stability not assessed: the section is {:.1f} m, shorter than the {} m "
+                    "sliding r.m.s. window",
+                    r.section_length_m, o.en14363.stability.sliding.window_m));
   }
 
   // 4. EN 12299 at the floor points: the same evaluation as `ferro comfort`.
@@ -519,13 +532,15 @@ RunAssessment AssessRun(const RunHistory& h, const RunAssessmentInput& in, const
                                                    o.comfort));
       r.comfort_short = r.comfort.front().partial;
       if (r.comfort_short)
-        r.notes.push_back(fmt::format("EN 12299: the section is {:.1f} s; N_MV needs a 5 min record, so it is from a "
-                                      "partial period of {} blocks of {} s (an indication, not an EN 12299 value)",
-                                      r.comfort_duration_s, r.comfort.front().num_blocks, o.comfort.block_s));
+        r.notes.push_back(
+            fmt::format("EN 12299: the section is {:.1f} s; N_MV needs a 5 min record, so it is from a "
+                        "partial period of {} blocks of {} s (an indication, not an EN 12299 value)",
+                        r.comfort_duration_s, r.comfort.front().num_blocks, o.comfort.block_s));
     } else {
-      r.notes.push_back(fmt::format("EN 12299 not evaluated: the section is {:.2f} s at {:.0f} Hz; it needs one {} s "
-                                    "block at {} Hz or more",
-                                    r.comfort_duration_s, fs, o.comfort.block_s, a::kMinComfortSamplingRateHz));
+      r.notes.push_back(
+          fmt::format("EN 12299 not evaluated: the section is {:.2f} s at {:.0f} Hz; it needs one {} s "
+                      "block at {} Hz or more",
+                      r.comfort_duration_s, fs, o.comfort.block_s, a::kMinComfortSamplingRateHz));
     }
   }
   r.curving = AssessCurving(h, in, first, o);

@@ -83,17 +83,19 @@ Vec3 CalcPointAcceleration(const multibody::State& state, const VecX& vdot, int 
 /// The histories a run's assessment needs, one row per output frame. Sized once (Reserve); the
 /// recorder fills rows without allocating.
 struct RunHistory {
-  Eigen::Index size{0};   ///< frames recorded.
-  VecX t_s;               ///< (capacity) time, s.
-  MatX s_m;               ///< (capacity x n_wheelsets) arc length of each wheelset, m.
-  MatX y_n;               ///< (capacity x n_wheels) Y per wheel w = 2k + side, N.
-  MatX q_n;               ///< (capacity x n_wheels) Q per wheel, N.
-  MatX floor_m_s2;        ///< (capacity x 3 kFloorPoints) specific force at point i, axis j (x, y, z): column 3i + j, in V.
-  MatX bogie_m_s2;        ///< (capacity x 2 n_bogies) lateral (2b) and vertical (2b + 1) specific force of bogie frame b, in G.
-  MatX bogie_over_axle_m_s2; ///< (capacity x n_wheelsets, or 0 columns without bogies) lateral specific force of wheelset k's bogie frame above it, in G.
-  MatX lateral_m;         ///< (capacity x n_wheelsets) lateral shift y of each wheelset in T, m.
-  MatX yaw_rad;           ///< (capacity x n_wheelsets) yaw of each wheelset in T (angle of attack), rad.
-  MatX contact_angle_rad; ///< (capacity x n_wheels) contact angle of each wheel's largest contact, rad.
+  Eigen::Index size{0};  ///< frames recorded.
+  VecX t_s;              ///< (capacity) time, s.
+  MatX s_m;              ///< (capacity x n_wheelsets) arc length of each wheelset, m.
+  MatX y_n;              ///< (capacity x n_wheels) Y per wheel w = 2k + side, N.
+  MatX q_n;              ///< (capacity x n_wheels) Q per wheel, N.
+  MatX floor_m_s2;  ///< (capacity x 3 kFloorPoints) specific force at point i, axis j (x, y, z): column 3i + j, in V.
+  MatX
+      bogie_m_s2;  ///< (capacity x 2 n_bogies) lateral (2b) and vertical (2b + 1) specific force of bogie frame b, in G.
+  MatX
+      bogie_over_axle_m_s2;  ///< (capacity x n_wheelsets, or 0 columns without bogies) lateral specific force of wheelset k's bogie frame above it, in G.
+  MatX lateral_m;            ///< (capacity x n_wheelsets) lateral shift y of each wheelset in T, m.
+  MatX yaw_rad;              ///< (capacity x n_wheelsets) yaw of each wheelset in T (angle of attack), rad.
+  MatX contact_angle_rad;    ///< (capacity x n_wheels) contact angle of each wheel's largest contact, rad.
   bool has_carbody{false};
 
   /// Allocates `capacity` rows for n_wheelsets, n_bogies (and the floor points if has_carbody).
@@ -124,13 +126,13 @@ class RunHistoryRecorder final : public RunObserver {
 
 /// What the assessment needs besides the histories.
 struct RunAssessmentInput {
-  double sampling_rate_hz{1000.0};         ///< f_s of the history, Hz.
-  double speed_m_s{25.0};                  ///< V, m/s (> 0).
-  double skip_time_s{1.0};                 ///< the section starts here, s.
-  std::vector<double> static_wheel_loads{};///< (n_wheels) Q0, N.
-  std::vector<double> bogie_masses{};      ///< (n_bogies) kg (reported; the ÿ+ limit).
-  std::vector<int> axle_bogie{};           ///< (n_wheelsets) index of each wheelset's bogie frame, −1 none.
-  double min_curve_radius_m{0.0};          ///< smallest |R| under the vehicle in the section, m (+∞ straight).
+  double sampling_rate_hz{1000.0};           ///< f_s of the history, Hz.
+  double speed_m_s{25.0};                    ///< V, m/s (> 0).
+  double skip_time_s{1.0};                   ///< the section starts here, s.
+  std::vector<double> static_wheel_loads{};  ///< (n_wheels) Q0, N.
+  std::vector<double> bogie_masses{};        ///< (n_bogies) kg (reported; the ÿ+ limit).
+  std::vector<int> axle_bogie{};             ///< (n_wheelsets) index of each wheelset's bogie frame, −1 none.
+  double min_curve_radius_m{0.0};            ///< smallest |R| under the vehicle in the section, m (+∞ straight).
   /// The constant part of the sharpest curve travelled (has_arc false on straight track).
   bool has_arc{false};
   double arc_s_begin_m{0.0}, arc_s_end_m{0.0};  ///< its extent along the centreline, m.
@@ -146,15 +148,15 @@ struct RunAssessmentOptions {
   assessment::En14363Options en14363{};
   assessment::RideComfortOptions comfort{};
   assessment::RideAccelerationLimits ride_limits{};
-  double track_shift_alpha{1.0};           ///< α of (ΣY)_lim: 1 passenger stock, 0.85 freight.
-  double unloading_limit{0.6};             ///< (ΔQ/Q)_lim, as summary.json's raw check.
+  double track_shift_alpha{1.0};  ///< α of (ΣY)_lim: 1 passenger stock, 0.85 freight.
+  double unloading_limit{0.6};    ///< (ΔQ/Q)_lim, as summary.json's raw check.
 };
 
 /// One wheel's EN 14363 values.
 struct WheelRunAssessment {
   assessment::WheelAssessment forces{};
   assessment::WheelForceLimits limits{};
-  double max_unloading{0.0};   ///< −P0.15 of (Q_f − Q0)/Q0 (Q_f the 20 Hz low-passed Q).
+  double max_unloading{0.0};  ///< −P0.15 of (Q_f − Q0)/Q0 (Q_f the 20 Hz low-passed Q).
   bool q_max_pass{true}, y_qst_pass{true}, q_qst_pass{true}, unloading_pass{true};
   /// The unfiltered wheel load's rate of change ΔQ/Δt between frames: the largest of its
   /// r.m.s. values over the section's windows of kChatterWindow, N/s; above kChatterRate · Q0 the
@@ -180,31 +182,31 @@ struct CurvingAssessment {
   bool evaluated{false};
   std::string note{};
   double radius_m{0.0}, cant_angle_rad{0.0};
-  double arc_s_begin_m{0.0}, arc_s_end_m{0.0};  ///< the arc along the centreline, m
-  double t_start_s{0.0}, t_end_s{0.0};          ///< the frames with every wheelset on it, s
-  double length_m{0.0};                         ///< travelled in them, m
-  double speed_m_s{0.0};                        ///< V on the arc (wheelset 0's Δs/Δt), m/s
-  std::vector<double> lateral_m{}, yaw_rad{};   ///< (n_wheelsets) P50 of y and of the yaw
-  std::vector<double> y_qst_n{}, q_qst_n{};     ///< (n_wheels) P50 of the 20 Hz Y and Q
-  std::vector<double> contact_angle_rad{};      ///< (n_wheels) P50 of the largest contact's angle
-  std::vector<double> flange_share{};           ///< (n_wheels) share of frames with that angle ≥ 45°
-  std::vector<double> sum_y_qst_n{};            ///< (n_wheelsets) P50 of the 20 Hz ΣY per axle
-  double sum_y_n{0.0}, sum_q_n{0.0};            ///< Σ over the wheels of their Y_qst, Q_qst
+  double arc_s_begin_m{0.0}, arc_s_end_m{0.0};        ///< the arc along the centreline, m
+  double t_start_s{0.0}, t_end_s{0.0};                ///< the frames with every wheelset on it, s
+  double length_m{0.0};                               ///< travelled in them, m
+  double speed_m_s{0.0};                              ///< V on the arc (wheelset 0's Δs/Δt), m/s
+  std::vector<double> lateral_m{}, yaw_rad{};         ///< (n_wheelsets) P50 of y and of the yaw
+  std::vector<double> y_qst_n{}, q_qst_n{};           ///< (n_wheels) P50 of the 20 Hz Y and Q
+  std::vector<double> contact_angle_rad{};            ///< (n_wheels) P50 of the largest contact's angle
+  std::vector<double> flange_share{};                 ///< (n_wheels) share of frames with that angle ≥ 45°
+  std::vector<double> sum_y_qst_n{};                  ///< (n_wheelsets) P50 of the 20 Hz ΣY per axle
+  double sum_y_n{0.0}, sum_q_n{0.0};                  ///< Σ over the wheels of their Y_qst, Q_qst
   double balance_sum_y_n{0.0}, balance_sum_q_n{0.0};  ///< the same from M (V² κ − g)
 };
 
 /// The run's assessment. Empty vectors where a part could not be evaluated (`notes` says why).
 struct RunAssessment {
-  bool evaluated{false};               ///< the EN 14363 section was long enough (≥ 2 m).
-  std::vector<std::string> notes{};    ///< what was not evaluated, and why; short records.
+  bool evaluated{false};             ///< the EN 14363 section was long enough (≥ 2 m).
+  std::vector<std::string> notes{};  ///< what was not evaluated, and why; short records.
   double section_t_start_s{0.0}, section_t_end_s{0.0}, section_length_m{0.0};
   double curve_radius_m{0.0};
-  std::vector<WheelRunAssessment> wheels{};               ///< (n_wheels)
-  std::vector<assessment::AxleAssessment> axles{};        ///< (n_wheelsets)
-  VecX window_distance_m;  ///< (n_windows) window centres, distance travelled since t = 0, m.
-  VecX window_t_s;         ///< (n_windows) time the wheelsets pass the window centre, s.
-  MatX y_over_q_2m;        ///< (n_windows x n_wheels) (Y/Q)_2m.
-  MatX sum_y_2m_n;         ///< (n_windows x n_wheelsets) (ΣY)_2m, N.
+  std::vector<WheelRunAssessment> wheels{};         ///< (n_wheels)
+  std::vector<assessment::AxleAssessment> axles{};  ///< (n_wheelsets)
+  VecX window_distance_m;                           ///< (n_windows) window centres, distance travelled since t = 0, m.
+  VecX window_t_s;                                  ///< (n_windows) time the wheelsets pass the window centre, s.
+  MatX y_over_q_2m;                                 ///< (n_windows x n_wheels) (Y/Q)_2m.
+  MatX sum_y_2m_n;                                  ///< (n_windows x n_wheelsets) (ΣY)_2m, N.
   /// Car body ÿ* (0) and z̈* (1) over the front (0) and rear (1) bogie: carbody[point][axis].
   std::vector<std::array<assessment::AccelerationAssessment, 2>> carbody{};
   /// Bogie frame ÿ+ (0) and z̈+ (1), 0.4–10 Hz, without a limit (max_pass, rms_pass true).
@@ -215,10 +217,10 @@ struct RunAssessment {
   std::vector<assessment::StabilityAssessment> axle_stability{}, bogie_stability{};
   VecX accel_t_s;          ///< (n_section) times of the band-passed accelerations, s.
   MatX carbody_band_m_s2;  ///< (n_section x 4) ÿ*_front, ÿ*_rear, z̈*_front, z̈*_rear.
-  std::vector<assessment::RideComfortResult> comfort{};   ///< (kFloorPoints) or empty.
+  std::vector<assessment::RideComfortResult> comfort{};  ///< (kFloorPoints) or empty.
   double comfort_duration_s{0.0};
-  bool comfort_short{false};           ///< the section is shorter than the 5 min EN 12299 asks.
-  bool all_pass{true};                 ///< every EN 14363 check with a limit passed.
+  bool comfort_short{false};  ///< the section is shorter than the 5 min EN 12299 asks.
+  bool all_pass{true};        ///< every EN 14363 check with a limit passed.
   CurvingAssessment curving{};
 };
 

@@ -25,7 +25,7 @@ enum class Deployment {
 /// The FE track used under the vehicle.
 enum class FlexibleTrackExtent {
   kWholeTrack,  ///< Every sleeper of the track model is integrated at every step.
-  kWindow,      ///< A window of the track's structure travelling with the vehicle (any track of one track type; docs/cosim.md §2a).
+  kWindow,  ///< A window of the track's structure travelling with the vehicle (any track of one track type; docs/cosim.md §2a).
 };
 
 /// Rigid track's rails as a mass on spring–dampers under each wheel, moving with it (the "track
@@ -56,9 +56,9 @@ struct DerailmentLimits {
 };
 
 struct VehicleRunSpec {
-  std::string model_file{};               ///< Multibody model file (resolved path).
-  std::vector<std::string> wheelsets{};   ///< Body names, front to back.
-  std::string carbody{};                  ///< Body name for the carbody accelerations.
+  std::string model_file{};              ///< Multibody model file (resolved path).
+  std::vector<std::string> wheelsets{};  ///< Body names, front to back.
+  std::string carbody{};                 ///< Body name for the carbody accelerations.
   /// Bodies of the bogie frames, front to back (their accelerations ÿ+, z̈+; may be empty).
   std::vector<std::string> bogie_frames{};
   /// Height of the car-body floor above the top of rail at assembly, m: the EN 12299 measuring
@@ -69,39 +69,39 @@ struct VehicleRunSpec {
 
 struct RunSpec {
   std::string name{};
-  std::string file{};                 ///< The run file.
+  std::string file{};  ///< The run file.
   VehicleRunSpec vehicle{};
-  std::string track_file{};           ///< Track model file (resolved path).
-  std::string contact_file{};         ///< Contact case file (resolved path).
+  std::string track_file{};    ///< Track model file (resolved path).
+  std::string contact_file{};  ///< Contact case file (resolved path).
   std::vector<TrackFlexibility> tracks{TrackFlexibility::kFlexible, TrackFlexibility::kRigid};
   Deployment deployment{Deployment::kInProcess};
   FlexibleTrackExtent extent{FlexibleTrackExtent::kWindow};
-  double window_length{60.0};         ///< m, window extent (kWindow).
-  double rail_axis_depth{0.09105};    ///< top of rail to the rail beam axis, m (60E1).
-  double speed{25.0};                 ///< m/s, > 0.
-  double duration{20.0};              ///< s, > 0.
-  double start_s{0.0};                ///< Arc length of the carbody centre at t = 0, m.
-  double initial_lateral_offset{0.0}; ///< Lateral offset of the whole vehicle at t = 0, m.
-  double initial_yaw{0.0};            ///< rad.
-  double skip_time{1.0};              ///< The transient omitted from plots and metrics, s.
+  double window_length{60.0};          ///< m, window extent (kWindow).
+  double rail_axis_depth{0.09105};     ///< top of rail to the rail beam axis, m (60E1).
+  double speed{25.0};                  ///< m/s, > 0.
+  double duration{20.0};               ///< s, > 0.
+  double start_s{0.0};                 ///< Arc length of the carbody centre at t = 0, m.
+  double initial_lateral_offset{0.0};  ///< Lateral offset of the whole vehicle at t = 0, m.
+  double initial_yaw{0.0};             ///< rad.
+  double skip_time{1.0};               ///< The transient omitted from plots and metrics, s.
   /// Irregularities fade in (raised cosine) over this length ahead of the front wheelset's start,
   /// and are 0 behind it: the car starts settled on the design geometry, m (0: no fade).
   double irregularity_run_in{20.0};
-  double track_time_step{1e-4};       ///< Δt of the track and of the exchange, s.
+  double track_time_step{1e-4};  ///< Δt of the track and of the exchange, s.
   /// The track's predictor–corrector stop test in a coupled run (replacing the track file's):
   /// the default ε_v = ε_d·γ/(βΔt) makes the two criteria equally strict (docs/cosim.md §2).
   double track_tol_displacement{1e-9};  ///< ε_d, m
   double track_tol_velocity{2e-5};      ///< ε_v, m/s
   int track_max_iterations{30};
-  RailBodySpec rail_body{};           ///< rigid-track runs only
+  RailBodySpec rail_body{};  ///< rigid-track runs only
   DerailmentLimits derailment{};
   /* Vehicle integrator (CVODE). */
   bool vehicle_bdf{false};
   double vehicle_rtol{1e-6};
   double vehicle_atol{1e-8};
   double vehicle_max_step{0.0};
-  int output_every{10};               ///< CSV row every n exchange steps.
-  int vtk_every{0};                   ///< VTK frame every n exchange steps (0: none).
+  int output_every{10};  ///< CSV row every n exchange steps.
+  int vtk_every{0};      ///< VTK frame every n exchange steps (0: none).
   /// Simulated s between the checkpoints of `ferro run` (a run resumes from its last one; 0: none).
   double checkpoint_every{1.0};
   SourceLocation where{};
@@ -136,11 +136,11 @@ inline RunParameters DefaultRunParameters(const RunSpec& run) {
 /// lateral offset `lateral_offset`. The run file's critical_speed section (from_kmh, to_kmh,
 /// resolution_kmh, duration, lateral_offset_mm); SI here.
 struct CriticalSpeedSpec {
-  double from{100.0 / 3.6};       ///< m/s, > 0
-  double to{400.0 / 3.6};         ///< m/s, > from
-  double resolution{5.0 / 3.6};   ///< Width of the final bracket, m/s, > 0.
-  double duration{6.0};           ///< s per run, > 0 (shorter at high speed, so that the run stays on the track)
-  double lateral_offset{5e-3};    ///< Initial lateral offset of every run, m, > 0.
+  double from{100.0 / 3.6};      ///< m/s, > 0
+  double to{400.0 / 3.6};        ///< m/s, > from
+  double resolution{5.0 / 3.6};  ///< Width of the final bracket, m/s, > 0.
+  double duration{6.0};          ///< s per run, > 0 (shorter at high speed, so that the run stays on the track)
+  double lateral_offset{5e-3};   ///< Initial lateral offset of every run, m, > 0.
 };
 
 /// The stability (bifurcation) diagram of `ferro stability-diagram` (cosim/stability_diagram.h):
@@ -148,12 +148,12 @@ struct CriticalSpeedSpec {
 /// large lateral offset, each of up to `duration`. The run file's stability_diagram section
 /// (from_kmh, to_kmh, step_kmh, duration, small_offset_mm, large_offset_mm); SI here.
 struct StabilityDiagramSpec {
-  double from{100.0 / 3.6};      ///< m/s, > 0
-  double to{300.0 / 3.6};        ///< m/s, > from
-  double step{20.0 / 3.6};       ///< m/s, > 0; at most 200 speeds
-  double duration{6.0};          ///< s per run, > 0 (shorter at high speed, as for the critical speed)
-  double small_offset{0.5e-3};   ///< m, > 0: the small disturbance (the linear, growing-from-small branch)
-  double large_offset{8e-3};     ///< m, > small_offset: the large one (the decaying-from-large branch)
+  double from{100.0 / 3.6};     ///< m/s, > 0
+  double to{300.0 / 3.6};       ///< m/s, > from
+  double step{20.0 / 3.6};      ///< m/s, > 0; at most 200 speeds
+  double duration{6.0};         ///< s per run, > 0 (shorter at high speed, as for the critical speed)
+  double small_offset{0.5e-3};  ///< m, > 0: the small disturbance (the linear, growing-from-small branch)
+  double large_offset{8e-3};    ///< m, > small_offset: the large one (the decaying-from-large branch)
 };
 
 }  // namespace ferro::cosim

@@ -10,17 +10,20 @@
 namespace ferro::cosim {
 
 std::vector<double> StabilityDiagramSpeeds(const StabilityDiagramSpec& spec) {
-  FERRO_THROW_UNLESS(spec.from > 0.0 && spec.to > spec.from,
-                     fmt::format("stability diagram: expected 0 < from < to, got from {} m/s, to {} m/s", spec.from, spec.to));
-  FERRO_THROW_UNLESS(spec.step > 0.0, fmt::format("stability diagram: expected a speed step > 0, got {} m/s", spec.step));
+  FERRO_THROW_UNLESS(
+      spec.from > 0.0 && spec.to > spec.from,
+      fmt::format("stability diagram: expected 0 < from < to, got from {} m/s, to {} m/s", spec.from, spec.to));
+  FERRO_THROW_UNLESS(spec.step > 0.0,
+                     fmt::format("stability diagram: expected a speed step > 0, got {} m/s", spec.step));
   FERRO_THROW_UNLESS(spec.small_offset > 0.0 && spec.large_offset > spec.small_offset,
                      fmt::format("stability diagram: expected 0 < small offset < large offset, got {} m and {} m",
                                  spec.small_offset, spec.large_offset));
   constexpr double kMaxSpeeds = 200.0;
   const double intervals = std::floor((spec.to - spec.from) / spec.step + 1e-9);
-  FERRO_THROW_UNLESS(intervals + 1.0 <= kMaxSpeeds,
-                     fmt::format("stability diagram: {} to {} km/h in steps of {} km/h gives {} speeds; expected at most {}",
-                                 3.6 * spec.from, 3.6 * spec.to, 3.6 * spec.step, intervals + 1.0, kMaxSpeeds));
+  FERRO_THROW_UNLESS(
+      intervals + 1.0 <= kMaxSpeeds,
+      fmt::format("stability diagram: {} to {} km/h in steps of {} km/h gives {} speeds; expected at most {}",
+                  3.6 * spec.from, 3.6 * spec.to, 3.6 * spec.step, intervals + 1.0, kMaxSpeeds));
   std::vector<double> speeds;
   for (int k = 0; k <= static_cast<int>(intervals); ++k) speeds.push_back(spec.from + k * spec.step);
   if (speeds.size() < 2) speeds.push_back(spec.to);
@@ -56,8 +59,8 @@ StabilityDiagram TraceStabilityDiagram(const StabilityDiagramSpec& spec, const S
   return d;
 }
 
-StabilityDiagram FindStabilityDiagram(const CoupledModel& model, TrackFlexibility track, const StabilityDiagramSpec& spec,
-                                      const StabilityDiagramHooks& hooks) {
+StabilityDiagram FindStabilityDiagram(const CoupledModel& model, TrackFlexibility track,
+                                      const StabilityDiagramSpec& spec, const StabilityDiagramHooks& hooks) {
   /* The critical-speed search's run length and judgement; its lateral_offset is the settling
      threshold (a tenth of it), the same small one for both branches. */
   CriticalSpeedSpec judge;

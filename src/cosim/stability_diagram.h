@@ -30,9 +30,9 @@ namespace ferro::cosim {
 
 /// The two runs at one speed.
 struct StabilityDiagramPoint {
-  double speed{0.0};               ///< V, m/s.
-  CriticalSpeedRun from_small{};   ///< Started from StabilityDiagramSpec::small_offset.
-  CriticalSpeedRun from_large{};   ///< Started from StabilityDiagramSpec::large_offset.
+  double speed{0.0};              ///< V, m/s.
+  CriticalSpeedRun from_small{};  ///< Started from StabilityDiagramSpec::small_offset.
+  CriticalSpeedRun from_large{};  ///< Started from StabilityDiagramSpec::large_offset.
 };
 
 /// The diagram and the two critical speeds read from it.
@@ -59,10 +59,9 @@ std::vector<double> StabilityDiagramSpeeds(const StabilityDiagramSpec& spec);
 /// immutable, each run has its own state). `on_run`, if given, sees each run on the calling
 /// thread in the serial order (small, large, speed by speed) as soon as both of a speed are done.
 /// @throws what `run_at` throws (after the other run of its speed has finished).
-StabilityDiagram TraceStabilityDiagram(const StabilityDiagramSpec& spec, const StabilityProbe& run_at,
-                                       int runs_at_a_time = 1,
-                                       const std::function<void(const CriticalSpeedRun&, double initial_offset)>&
-                                           on_run = {});
+StabilityDiagram TraceStabilityDiagram(
+    const StabilityDiagramSpec& spec, const StabilityProbe& run_at, int runs_at_a_time = 1,
+    const std::function<void(const CriticalSpeedRun&, double initial_offset)>& on_run = {});
 
 /// What FindStabilityDiagram calls around each run.
 struct StabilityDiagramHooks {
@@ -79,7 +78,7 @@ struct StabilityDiagramHooks {
 /// The diagram of `model` on `track`: TraceStabilityDiagram over runs with the parameters of the
 /// critical-speed search (CriticalSpeedRunParameters: duration shortened at high speed) and the
 /// branch's initial offset, each judged by AssessCriticalSpeedRun. The model is not modified.
-StabilityDiagram FindStabilityDiagram(const CoupledModel& model, TrackFlexibility track, const StabilityDiagramSpec& spec,
-                                      const StabilityDiagramHooks& hooks = {});
+StabilityDiagram FindStabilityDiagram(const CoupledModel& model, TrackFlexibility track,
+                                      const StabilityDiagramSpec& spec, const StabilityDiagramHooks& hooks = {});
 
 }  // namespace ferro::cosim

@@ -43,9 +43,7 @@ FlexibleTrack::FlexibleTrack(const track::TrackModel& model, const track::Integr
   };
 }
 
-const track::DynamicState& FlexibleTrack::state() const {
-  return window_ ? window_->state() : whole_->state();
-}
+const track::DynamicState& FlexibleTrack::state() const { return window_ ? window_->state() : whole_->state(); }
 
 void FlexibleTrack::SaveState(const std::string& prefix, StateArchive* a) const {
   const track::DynamicState& st = state();
@@ -220,7 +218,8 @@ void FlexibleTrack::Relax(ExchangeBuffers* x) {
     Vec6& L = applied_[static_cast<size_t>(w)];
     const bool fresh_jacobian = x->want_jacobian[static_cast<size_t>(w)];
     if (fresh_jacobian) {
-      const Eigen::Map<const Eigen::Matrix<double, 6, 6, Eigen::RowMajor>> J(x->jacobian[static_cast<size_t>(w)].data());
+      const Eigen::Map<const Eigen::Matrix<double, 6, 6, Eigen::RowMajor>> J(
+          x->jacobian[static_cast<size_t>(w)].data());
       const Mat6 A = Mat6::Identity() - J * FlexibilityAt(w, s_mean);
       newton_[static_cast<size_t>(w)] = A.partialPivLu().inverse();
     }

@@ -86,12 +86,12 @@ class FlexibleTrack {
   void BuildFlexibilityTable();
   Mat6 FlexibilityAt(int w, double s) const;
   void Relax(ExchangeBuffers* x);
-  static constexpr int kGrid = 24;  // flexibility samples per bay
+  static constexpr int kGrid = 24;                        // flexibility samples per bay
   std::array<std::array<Mat6, kGrid>, 2> flexibility_{};  // [left, right][grid]
   double bay_start_{0.0}, bay_{0.6};
   std::array<Vec6, kMaxWheels> applied_{};
   std::array<Mat6, kMaxWheels> newton_{};
-  std::array<double, kMaxWheels> residual_{};  // last |L̃ − L|∞ per wheel
+  std::array<double, kMaxWheels> residual_{};            // last |L̃ − L|∞ per wheel
   std::array<Vec6, kMaxWheels> last_{}, before_last_{};  // converged loads of the last two steps
   long history_steps_{0};
   int iteration_{0};

@@ -124,8 +124,7 @@ void VehicleSide::CalcWheelsetFrame(const multibody::State& state, int k, Wheels
   out->state.spin_rate = 0.0;
 }
 
-contact::RailState VehicleSide::RailStateAt(int w, const RailKinematics& kin, double t_kin, double s,
-                                            double t) const {
+contact::RailState VehicleSide::RailStateAt(int w, const RailKinematics& kin, double t_kin, double s, double t) const {
   const double dt = t - t_kin;
   const double ds = s - kin.s;
   Vec3 d = kin.d_T + dt * kin.d_dot_T + ds * Vec3(0.0, kin.theta_T.z(), -kin.theta_T.y());
@@ -155,11 +154,11 @@ void VehicleSide::EvalWheel(int w, const WheelsetFrame& f, const contact::RailSt
     contact::CalcWheelForces(*geometry_, *parameters_, SideOf(w), f.state, rail, &memory->search, &memory->contact,
                              out);
   } catch (const contact::NoContactError& e) {
-    Fail(trial, fmt::format("s = {:.3f} m: wheel {} of wheelset '{}' has left its rail ({}); "
-                                     "a derailment or a wheelset not seated on the rails",
-                                     f.s, contact::ToString(SideOf(w)),
-                                     model_->bodies[static_cast<size_t>(wheelsets_[static_cast<size_t>(w / 2)])].name,
-                                     e.what()));
+    Fail(trial,
+         fmt::format("s = {:.3f} m: wheel {} of wheelset '{}' has left its rail ({}); "
+                     "a derailment or a wheelset not seated on the rails",
+                     f.s, contact::ToString(SideOf(w)),
+                     model_->bodies[static_cast<size_t>(wheelsets_[static_cast<size_t>(w / 2)])].name, e.what()));
   }
 }
 
@@ -172,23 +171,24 @@ void VehicleSide::CheckDerailment(int k, const WheelsetFrame& f, const contact::
   // towards zero at the crossing (200 000 steps, then "too much work" instead of the derailment).
   // A non-finite state is the one trial failure: CVODE retries with a smaller step.
   if (trial) {
-    if (!std::isfinite(y)) Fail(true, fmt::format("t = {:.4f} s: wheelset '{}' has a non-finite lateral position", t, name));
+    if (!std::isfinite(y))
+      Fail(true, fmt::format("t = {:.4f} s: wheelset '{}' has a non-finite lateral position", t, name));
     return;
   }
   if (!std::isfinite(y) || std::abs(y) > limits_.lateral) {
-    Fail(trial, fmt::format(
-        "t = {:.4f} s, s = {:.3f} m: derailment: wheelset '{}' is {:.1f} mm off the track centre "
-        "(limit {:.1f} mm: the flange has climbed the rail)",
-        t, f.s, name, 1e3 * y, 1e3 * limits_.lateral));
+    Fail(trial, fmt::format("t = {:.4f} s, s = {:.3f} m: derailment: wheelset '{}' is {:.1f} mm off the track centre "
+                            "(limit {:.1f} mm: the flange has climbed the rail)",
+                            t, f.s, name, 1e3 * y, 1e3 * limits_.lateral));
   }
   for (int side = 0; side < 2; ++side) {
     const contact::WheelForces& wf = wheel[side];
     const double gap = wf.geometry.count > 0 ? wf.geometry.points[0].gap : 1e9;
     if (wf.count == 0 && gap > limits_.lift) {
-      Fail(trial, fmt::format(
-          "t = {:.4f} s, s = {:.3f} m: derailment: the {} wheel of wheelset '{}' is {:.1f} mm above its "
-          "rail (limit {:.1f} mm)",
-          t, f.s, contact::ToString(static_cast<contact::Side>(side)), name, 1e3 * gap, 1e3 * limits_.lift));
+      Fail(trial,
+           fmt::format("t = {:.4f} s, s = {:.3f} m: derailment: the {} wheel of wheelset '{}' is {:.1f} mm above its "
+                       "rail (limit {:.1f} mm)",
+                       t, f.s, contact::ToString(static_cast<contact::Side>(side)), name, 1e3 * gap,
+                       1e3 * limits_.lift));
     }
   }
 }
@@ -264,8 +264,10 @@ void VehicleSide::SaveState(const std::string& prefix, StateArchive* a) const {
 void VehicleSide::RestoreState(const std::string& prefix, const StateArchive& a) {
   a.GetBytes(prefix + "rail", &rail_);
   // A checkpoint written before the sleeper loads were exchanged has none: zero until the next step.
-  if (a.Has(prefix + "sleepers")) a.GetBytes(prefix + "sleepers", &sleepers_);
-  else sleepers_ = {};
+  if (a.Has(prefix + "sleepers"))
+    a.GetBytes(prefix + "sleepers", &sleepers_);
+  else
+    sleepers_ = {};
   t_rail_ = a.Number(prefix + "t_rail");
   a.GetBytes(prefix + "s_guess", &s_guess_);
   a.GetBytes(prefix + "rhs_memory", &rhs_memory_);
@@ -292,7 +294,8 @@ void VehicleSide::FollowRailsDown(const std::array<RailKinematics, kMaxWheels>& 
   // it, its axleboxes) follows its two rails down and across — the Hertz contact is far stiffer
   // than the track, so the wheels must keep their penetration to within a micron — and the
   // rest of the vehicle moves down by the wheelsets' mean.
-  const double b_c = 0.5 * (geometry_->tape_offset(contact::Side::kLeft) + geometry_->tape_offset(contact::Side::kRight));
+  const double b_c =
+      0.5 * (geometry_->tape_offset(contact::Side::kLeft) + geometry_->tape_offset(contact::Side::kRight));
   const int n = model_->num_bodies();
   std::vector<bool> moved(static_cast<size_t>(n), false);
   double dz_sum = 0.0;
@@ -434,8 +437,8 @@ void VehicleSide::EndStep(const ExchangeBuffers& x) {
 
 void VehicleSide::CalcOutputs(const multibody::State& state, std::array<WheelsetOutput, kMaxWheelsets>* wheelsets,
                               std::array<WheelOutput, kMaxWheels>* wheels) {
-  const double r0 = 0.5 * (geometry_->nominal_radius(contact::Side::kLeft) +
-                           geometry_->nominal_radius(contact::Side::kRight));
+  const double r0 =
+      0.5 * (geometry_->nominal_radius(contact::Side::kLeft) + geometry_->nominal_radius(contact::Side::kRight));
   for (int k = 0; k < num_wheelsets(); ++k) {
     WheelsetFrame f;
     CalcWheelsetFrame(state, k, &f);

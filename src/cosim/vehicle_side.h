@@ -25,16 +25,17 @@ namespace ferro::cosim {
 
 /// Per wheel, what a vehicle engineer reads (docs/cosim.md §4), at one instant.
 struct WheelOutput {
-  double Y{0.0};        ///< lateral force of the wheel on the rail, N, in T (+ left)
-  double Q{0.0};        ///< vertical force of the wheel on the rail, N (+ down)
-  double Y_Q{0.0};      ///< derailment quotient: Y towards the field side of that rail over Q
-  double dQ_Q{0.0};     ///< wheel unloading (Q − Q0)/Q0
-  double Tgamma{0.0};   ///< wear number Σ −(Fx ξx + Fy ξy) over the contacts, N
+  double Y{0.0};       ///< lateral force of the wheel on the rail, N, in T (+ left)
+  double Q{0.0};       ///< vertical force of the wheel on the rail, N (+ down)
+  double Y_Q{0.0};     ///< derailment quotient: Y towards the field side of that rail over Q
+  double dQ_Q{0.0};    ///< wheel unloading (Q − Q0)/Q0
+  double Tgamma{0.0};  ///< wear number Σ −(Fx ξx + Fy ξy) over the contacts, N
   int n_contacts{0};
-  double contact_y{0.0};     ///< lateral position of the largest contact on the rail head (frame R), m
-  double contact_angle{0.0}; ///< of the largest contact, rad
-  double penetration{0.0};   ///< largest δ, m
-  double hertz_energy{0.0};  ///< Σ (2/5) N δ: the elastic energy of the Hertz contacts (exact without normal damping), J
+  double contact_y{0.0};      ///< lateral position of the largest contact on the rail head (frame R), m
+  double contact_angle{0.0};  ///< of the largest contact, rad
+  double penetration{0.0};    ///< largest δ, m
+  double hertz_energy{
+      0.0};  ///< Σ (2/5) N δ: the elastic energy of the Hertz contacts (exact without normal damping), J
 };
 
 struct WheelsetOutput {
@@ -62,10 +63,10 @@ class VehicleSide final : public VehicleEndpoint {
  public:
   /// `wheelsets`: body indices, front to back; `static_wheel_loads`: Q0 per wheel (N), used for
   /// ΔQ/Q and as the track's initial loads. References are kept (they must outlive this).
-  VehicleSide(const multibody::Model& model, std::vector<int> wheelsets,
-              const contact::WheelsetTrackGeometry& geometry, const contact::ContactModelParameters& parameters,
-              const TrackReference& reference, const track::IrregularityField& irregularities,
-              std::vector<double> static_wheel_loads, DerailmentLimits limits = {});
+  VehicleSide(const multibody::Model& model, std::vector<int> wheelsets, const contact::WheelsetTrackGeometry& geometry,
+              const contact::ContactModelParameters& parameters, const TrackReference& reference,
+              const track::IrregularityField& irregularities, std::vector<double> static_wheel_loads,
+              DerailmentLimits limits = {});
 
   /// Rigid track: a rail mass under each wheel (RailBodySpec), with 4 auxiliary states per wheel
   /// w in the multibody state's `aux`: [y_r, z_r, ẏ_r, ż_r] at 4w (T, m and m/s). Call before
@@ -147,8 +148,7 @@ class VehicleSide final : public VehicleEndpoint {
   /// are RecoverableError; otherwise an accepted state's, a NumericalError.
   void EvalWheel(int w, const WheelsetFrame& f, const contact::RailState& rail, Memory* memory,
                  contact::WheelForces* out, bool trial) const;
-  void CheckDerailment(int k, const WheelsetFrame& f, const contact::WheelForces* wheel, double t,
-                       bool trial) const;
+  void CheckDerailment(int k, const WheelsetFrame& f, const contact::WheelForces* wheel, double t, bool trial) const;
   /// The wheel's contact forces as loads on its rail.
   void FillLoad(int w, const WheelsetFrame& f, const RailKinematics& kin, const contact::WheelForces& wf,
                 RailLoad* load) const;
@@ -168,7 +168,7 @@ class VehicleSide final : public VehicleEndpoint {
 
   multibody::State initial_{};
   const multibody::State* current_{nullptr};
-  std::array<RailKinematics, kMaxWheels> rail_{};  // from the last EndStep
+  std::array<RailKinematics, kMaxWheels> rail_{};   // from the last EndStep
   std::array<SleeperLoad, kMaxWheels> sleepers_{};  // from the last EndStep
   double t_rail_{0.0};
   std::array<double, kMaxWheelsets> s_guess_{};

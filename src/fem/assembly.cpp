@@ -13,9 +13,9 @@ namespace {
 
 void CheckNode(const Mesh& mesh, NodeIndex n, bool ground_allowed, const char* what, size_t e) {
   if (n.is_ground() && ground_allowed) return;
-  FERRO_THROW_UNLESS(n.value >= 0 && n.value < mesh.num_nodes(),
-                     fmt::format("{} element {} refers to node {}, but the mesh has {} nodes", what, e,
-                                 n.value, mesh.num_nodes()));
+  FERRO_THROW_UNLESS(
+      n.value >= 0 && n.value < mesh.num_nodes(),
+      fmt::format("{} element {} refers to node {}, but the mesh has {} nodes", what, e, n.value, mesh.num_nodes()));
 }
 
 /* Adds a 12×12 element block into the values of A through its slots. */
@@ -174,9 +174,9 @@ VecX AssembleGravityLoad(const Mesh& mesh, const Vec3& g_W) {
     FERRO_THROW_UNLESS(b.section >= 0 && b.section < static_cast<int>(mesh.beam_sections.size()),
                        fmt::format("beam element {} refers to section {}, which does not exist", e, b.section));
     const BeamSection& s = mesh.beam_sections[static_cast<size_t>(b.section)];
-    const Vec12 fe = CalcBeamUniformLoad(mesh.node_p_W[static_cast<size_t>(b.n1.value)],
-                                         mesh.node_p_W[static_cast<size_t>(b.n2.value)], b.z_ref_W,
-                                         s.density * s.A * g_W);
+    const Vec12 fe =
+        CalcBeamUniformLoad(mesh.node_p_W[static_cast<size_t>(b.n1.value)],
+                            mesh.node_p_W[static_cast<size_t>(b.n2.value)], b.z_ref_W, s.density * s.A * g_W);
     const auto d = ElementDofs(b.n1, b.n2);
     for (int k = 0; k < 12; ++k) f[d[k]] += fe[k];
   }

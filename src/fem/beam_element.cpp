@@ -97,8 +97,8 @@ void CalcBeamLocalMass(const BeamSection& s, double L, Mat12* M_L) {
   AddBendingMass(m, L, -1.0, kPlaneXZ, M_L);
 }
 
-void CalcBeamMatrices(const BeamSection& section, const Vec3& p1_W, const Vec3& p2_W,
-                      const Vec3& z_ref_W, Mat12* K_W, Mat12* M_W) {
+void CalcBeamMatrices(const BeamSection& section, const Vec3& p1_W, const Vec3& p2_W, const Vec3& z_ref_W, Mat12* K_W,
+                      Mat12* M_W) {
   const Mat3 R_WL = CalcBeamFrame(p1_W, p2_W, z_ref_W);
   const double L = (p2_W - p1_W).norm();
   const Mat12 T = CalcTransformation(R_WL);
@@ -152,8 +152,8 @@ Eigen::Matrix<double, 6, 12> CalcBeamShapeFunctions(double xi, double L) {
   return N;
 }
 
-Vec12 CalcBeamPointLoad(const Vec3& p1_W, const Vec3& p2_W, const Vec3& z_ref_W, double xi,
-                        const Vec3& f_W, const Vec3& m_W) {
+Vec12 CalcBeamPointLoad(const Vec3& p1_W, const Vec3& p2_W, const Vec3& z_ref_W, double xi, const Vec3& f_W,
+                        const Vec3& m_W) {
   const Mat3 R_WL = CalcBeamFrame(p1_W, p2_W, z_ref_W);
   const double L = (p2_W - p1_W).norm();
   Vec6 load_L;
@@ -176,8 +176,7 @@ Vec12 CalcBeamUniformLoad(const Vec3& p1_W, const Vec3& p2_W, const Vec3& z_ref_
   return CalcTransformation(R_WL).transpose() * F_L;
 }
 
-Vec6 CalcBeamInterpolation(const Vec3& p1_W, const Vec3& p2_W, const Vec3& z_ref_W, double xi,
-                           const Vec12& q_W) {
+Vec6 CalcBeamInterpolation(const Vec3& p1_W, const Vec3& p2_W, const Vec3& z_ref_W, double xi, const Vec12& q_W) {
   const Mat3 R_WL = CalcBeamFrame(p1_W, p2_W, z_ref_W);
   const double L = (p2_W - p1_W).norm();
   const Vec12 q_L = CalcTransformation(R_WL) * q_W;

@@ -32,8 +32,8 @@ void CalcBeamLocalStiffness(const BeamSection& section, double L, Mat12* K_L);
 void CalcBeamLocalMass(const BeamSection& section, double L, Mat12* M_L);
 
 /// Stiffness and consistent mass in the world frame: K_W = Tᵀ K_L T with T = diag(R_WLᵀ ×4).
-void CalcBeamMatrices(const BeamSection& section, const Vec3& p1_W, const Vec3& p2_W,
-                      const Vec3& z_ref_W, Mat12* K_W, Mat12* M_W);
+void CalcBeamMatrices(const BeamSection& section, const Vec3& p1_W, const Vec3& p2_W, const Vec3& z_ref_W, Mat12* K_W,
+                      Mat12* M_W);
 
 /// Shape functions at ξ ∈ [0, 1]: the 6×12 matrix N with [u, v, w, θx, θy, θz]_L(ξ) = N·q_L,
 /// q_L the local element DOFs. Axial and torsion linear, bending cubic Hermite (rotations are
@@ -42,16 +42,15 @@ Eigen::Matrix<double, 6, 12> CalcBeamShapeFunctions(double xi, double L);
 
 /// Equivalent nodal forces (dim 12, world frame) of a point force f_W and moment m_W at ξ:
 /// F = Tᵀ Nᵀ [R_WLᵀ f; R_WLᵀ m] (the work-equivalent, "consistent" load).
-Vec12 CalcBeamPointLoad(const Vec3& p1_W, const Vec3& p2_W, const Vec3& z_ref_W, double xi,
-                        const Vec3& f_W, const Vec3& m_W);
+Vec12 CalcBeamPointLoad(const Vec3& p1_W, const Vec3& p2_W, const Vec3& z_ref_W, double xi, const Vec3& f_W,
+                        const Vec3& m_W);
 
 /// Consistent nodal forces (dim 12, world frame) of a uniform line load q_W in N/m along the
 /// whole element (gravity: q_W = ρA·g_W).
 Vec12 CalcBeamUniformLoad(const Vec3& p1_W, const Vec3& p2_W, const Vec3& z_ref_W, const Vec3& q_W);
 
 /// Six displacements (ux, uy, uz, θx, θy, θz in W) at ξ from the element's world DOFs q_W.
-Vec6 CalcBeamInterpolation(const Vec3& p1_W, const Vec3& p2_W, const Vec3& z_ref_W, double xi,
-                           const Vec12& q_W);
+Vec6 CalcBeamInterpolation(const Vec3& p1_W, const Vec3& p2_W, const Vec3& z_ref_W, double xi, const Vec12& q_W);
 
 }  // namespace ferro::fem
 

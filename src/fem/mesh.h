@@ -27,13 +27,13 @@ inline constexpr int kDofsPerNode = 6;
 /// Iy: second moment about Ly (bending in the Lx–Lz plane); Iz: about Lz (bending in the
 /// Lx–Ly plane); J: torsion constant. Polar inertia for rotary mass: ρ(Iy + Iz).
 struct BeamSection {
-  double E{0.0};        ///< Pa, > 0.
-  double G{0.0};        ///< Pa, > 0.
-  double A{0.0};        ///< m², > 0.
-  double Iy{0.0};       ///< m⁴, > 0.
-  double Iz{0.0};       ///< m⁴, > 0.
-  double J{0.0};        ///< m⁴, > 0.
-  double density{0.0};  ///< kg/m³, ≥ 0.
+  double E{0.0};                   ///< Pa, > 0.
+  double G{0.0};                   ///< Pa, > 0.
+  double A{0.0};                   ///< m², > 0.
+  double Iy{0.0};                  ///< m⁴, > 0.
+  double Iz{0.0};                  ///< m⁴, > 0.
+  double J{0.0};                   ///< m⁴, > 0.
+  double density{0.0};             ///< kg/m³, ≥ 0.
   double rayleigh_mass{0.0};       ///< a_M in 1/s (per-element-type damping).
   double rayleigh_stiffness{0.0};  ///< a_K in s.
   std::string name{};
@@ -47,7 +47,7 @@ struct BeamElement {
   NodeIndex n2{};
   int32_t section{-1};  ///< Index into Mesh::beam_sections.
   Vec3 z_ref_W{Vec3::UnitZ()};
-  int32_t group{0};     ///< Element group (e.g. rail_right, sleeper_middle) for outputs.
+  int32_t group{0};  ///< Element group (e.g. rail_right, sleeper_middle) for outputs.
 };
 
 /// Six-DOF spring–damper between the attachment point P1 on node n1 and P2 on node n2 (or the
@@ -72,8 +72,8 @@ enum class NodeRole : int8_t { kRailRight = 0, kRailLeft = 1, kSleeper = 2, kOth
 
 /// The mesh. Nodes are stored as structure of arrays.
 struct Mesh {
-  std::vector<Vec3> node_p_W{};         ///< (n_nodes) node positions in W, m.
-  std::vector<NodeRole> node_role{};    ///< (n_nodes)
+  std::vector<Vec3> node_p_W{};       ///< (n_nodes) node positions in W, m.
+  std::vector<NodeRole> node_role{};  ///< (n_nodes)
   std::vector<BeamSection> beam_sections{};
   std::vector<BeamElement> beams{};
   std::vector<SpringElement> springs{};

@@ -42,7 +42,8 @@ bool ParseAccelerationRecord(std::string_view text, const std::string& file, Dia
   const bool parsed = schema::ParseCsvTable(text, file, {}, kKey, diagnostics, &table);
   if (table.header_line == 0) {
     if (diagnostics->error_count() == errors_before)
-      diagnostics->Error({file, 0, 0}, kKey, fmt::format("the file has no header; expected {}, got none", kExpectedHeader));
+      diagnostics->Error({file, 0, 0}, kKey,
+                         fmt::format("the file has no header; expected {}, got none", kExpectedHeader));
     return false;
   }
 
@@ -58,19 +59,21 @@ bool ParseAccelerationRecord(std::string_view text, const std::string& file, Dia
     for (int i = 0; i < 4; ++i)
       if (quantity == kQuantities[i]) q = i;
     if (q < 0) {
-      diagnostics->Error(where, kKey, fmt::format("unknown column '{}'; expected {}; hint: remove other columns",
-                                                  name, kExpectedHeader));
+      diagnostics->Error(
+          where, kKey,
+          fmt::format("unknown column '{}'; expected {}; hint: remove other columns", name, kExpectedHeader));
       continue;
     }
     if (underscore == std::string::npos || underscore + 1 == name.size()) {
-      diagnostics->Error(where, kKey, fmt::format("column '{}' states no unit; expected {}, got '{}'", name,
-                                                  kExpectedHeader, name));
+      diagnostics->Error(where, kKey,
+                         fmt::format("column '{}' states no unit; expected {}, got '{}'", name, kExpectedHeader, name));
       continue;
     }
     if (index[q] >= 0) {
-      diagnostics->Error(where, kKey, fmt::format("column '{}' repeats the quantity '{}' of column {}; expected each of "
-                                                  "t, ax, ay, az once, got '{}' twice",
-                                                  name, std::string(quantity), index[q] + 1, std::string(quantity)));
+      diagnostics->Error(where, kKey,
+                         fmt::format("column '{}' repeats the quantity '{}' of column {}; expected each of "
+                                     "t, ax, ay, az once, got '{}' twice",
+                                     name, std::string(quantity), index[q] + 1, std::string(quantity)));
       continue;
     }
     const std::string_view unit = std::string_view(name).substr(underscore + 1);
@@ -80,9 +83,10 @@ bool ParseAccelerationRecord(std::string_view text, const std::string& file, Dia
     for (size_t u = 0; u < n_units; ++u)
       if (units[u].name == unit) factor = units[u].to_si;
     if (factor == 0.0) {
-      diagnostics->Error(where, kKey, fmt::format("unknown {} unit '{}'; expected one of {}, got '{}'",
-                                                  q == 0 ? "time" : "acceleration", std::string(unit),
-                                                  UnitList(units, n_units), name));
+      diagnostics->Error(
+          where, kKey,
+          fmt::format("unknown {} unit '{}'; expected one of {}, got '{}'", q == 0 ? "time" : "acceleration",
+                      std::string(unit), UnitList(units, n_units), name));
       continue;
     }
     index[q] = static_cast<int>(c);
@@ -132,11 +136,11 @@ bool ParseAccelerationRecord(std::string_view text, const std::string& file, Dia
   const double median_step = sorted[(n - 1) / 2];
   for (Eigen::Index k = 1; k < n; ++k) {
     if (std::abs(steps[k - 1] - median_step) <= kAccelerationStepTolerance * median_step) continue;
-    diagnostics->Error({file, table.row_lines[k], time_column}, kKey,
-                       fmt::format("the sampling is not uniform; expected a time step of {} s ± {} % (the median "
-                                   "step), got {} s after line {}; hint: resample the record to a constant rate",
-                                   median_step, 100.0 * kAccelerationStepTolerance, steps[k - 1],
-                                   table.row_lines[k - 1]));
+    diagnostics->Error(
+        {file, table.row_lines[k], time_column}, kKey,
+        fmt::format("the sampling is not uniform; expected a time step of {} s ± {} % (the median "
+                    "step), got {} s after line {}; hint: resample the record to a constant rate",
+                    median_step, 100.0 * kAccelerationStepTolerance, steps[k - 1], table.row_lines[k - 1]));
     return false;
   }
   const double mean_step = (t[n - 1] - t[0]) / static_cast<double>(n - 1);
@@ -148,9 +152,9 @@ bool ReadAccelerationRecord(const std::string& path, Diagnostics* diagnostics, A
   std::string text, why;
   bool missing = false;
   if (!schema::ReadWholeFile(path, &text, &why, &missing)) {
-    diagnostics->Error({path, 0, 0}, kKey,
-                       fmt::format("cannot read the acceleration record ({}); expected a readable CSV file, got '{}'",
-                                   why, path));
+    diagnostics->Error(
+        {path, 0, 0}, kKey,
+        fmt::format("cannot read the acceleration record ({}); expected a readable CSV file, got '{}'", why, path));
     return false;
   }
   return ParseAccelerationRecord(text, path, diagnostics, out);

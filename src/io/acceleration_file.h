@@ -27,12 +27,12 @@ inline constexpr double kAccelerationStepTolerance = 0.01;
 
 /// An acceleration record in SI.
 struct AccelerationRecord {
-  std::string file{};     ///< the file it was read from.
-  VecX t_s;               ///< (n) time, s.
-  VecX ax_m_s2;           ///< (n) longitudinal acceleration, m/s².
-  VecX ay_m_s2;           ///< (n) lateral acceleration, m/s².
-  VecX az_m_s2;           ///< (n) vertical acceleration, m/s².
-  double fs_hz{0.0};      ///< sampling rate 1 / (mean step), Hz.
+  std::string file{};  ///< the file it was read from.
+  VecX t_s;            ///< (n) time, s.
+  VecX ax_m_s2;        ///< (n) longitudinal acceleration, m/s².
+  VecX ay_m_s2;        ///< (n) lateral acceleration, m/s².
+  VecX az_m_s2;        ///< (n) vertical acceleration, m/s².
+  double fs_hz{0.0};   ///< sampling rate 1 / (mean step), Hz.
 };
 
 /// Parses the CSV `text` (named `file` in messages). Every problem (no or unknown unit, a

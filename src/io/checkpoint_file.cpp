@@ -57,8 +57,10 @@ void WriteCheckpointFile(const std::string& path, const StateArchive& archive) {
 
 StateArchive ReadCheckpointFile(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) Bad(path, "no checkpoint to continue from (the run stopped before its first checkpoint, "
-                     "or run.checkpoint_every is 0)");
+  if (!in)
+    Bad(path,
+        "no checkpoint to continue from (the run stopped before its first checkpoint, "
+        "or run.checkpoint_every is 0)");
   const std::vector<std::uint8_t> cbor((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   json j;
   try {

@@ -33,14 +33,16 @@ const std::vector<std::pair<const char*, std::string>> kFormats = {
 bool ParseRatio(const std::string& t, double* angle) {
   const auto colon = t.find(':');
   if (colon == std::string::npos) return false;
-  const auto a = schema::internal::ParseFiniteDouble(t.substr(0, colon)), b = schema::internal::ParseFiniteDouble(t.substr(colon + 1));
+  const auto a = schema::internal::ParseFiniteDouble(t.substr(0, colon)),
+             b = schema::internal::ParseFiniteDouble(t.substr(colon + 1));
   if (!a || !b || !(*a > 0) || !(*b > 0)) return false;
   *angle = std::atan(*a / *b);
   return true;
 }
 std::string FormatRatio(double angle) {
-  return angle == 0.0 ? std::string("0")
-                      : fmt::format("\"1:{}\"", schema::internal::FormatDouble(std::round(1.0 / std::tan(angle) * 1e6) / 1e6));
+  return angle == 0.0
+             ? std::string("0")
+             : fmt::format("\"1:{}\"", schema::internal::FormatDouble(std::round(1.0 / std::tan(angle) * 1e6) / 1e6));
 }
 
 /* flange_back_mm: auto → NaN (the profile's first point). */
@@ -66,6 +68,9 @@ std::string CheckStepCount(double span, double step, double max_steps, const cha
                      max_steps, what, steps, span * 1e3, step * 1e3);
 }
 
+// clang-format off
+// The schema declaration below is a table, one key per call with its fields on a line or two;
+// clang-format (14 to 19) would put every designated field on a line of its own.
 void DeclareProfileRef(Archive* a, ContactCaseSpec::ProfileRef* r, const std::string* base_dir) {
   a->Text({.key = "profile", .value = &r->path, .required = true, .doc = "the profile file (formats: docs/contact.md)",
            .file_base_dir = base_dir});
@@ -276,6 +281,7 @@ void DeclareContactCase(schema::Archive* a, ContactCaseSpec* spec, const std::st
   a->Map({.key = "conicity", .declare = [=](Archive* m) { DeclareConicity(m, &spec->conicity); },
           .doc = "`ferro conicity`: EN 15302 equivalent conicity"});
 }
+// clang-format on
 
 std::vector<double> ContactSweepSpec::Lateral() const {
   std::vector<double> out;
@@ -295,8 +301,9 @@ ContactCaseSpec ParseContactCase(const std::string& yaml_text, const std::string
   spec.file = virtual_path;
   const std::string base = base_dir.empty() ? std::string(".") : base_dir;
   schema::SourceMap sources;
-  if (!schema::ParseAndReadSchema(yaml_text, virtual_path, overrides,
-                                  [&](Archive* a) { DeclareContactCase(a, &spec, &base); }, diagnostics, &sources))
+  if (!schema::ParseAndReadSchema(
+          yaml_text, virtual_path, overrides, [&](Archive* a) { DeclareContactCase(a, &spec, &base); }, diagnostics,
+          &sources))
     return spec;
   auto& setup = spec.setup;
   if (!spec.right_wheel_given) {
@@ -317,8 +324,8 @@ ContactCaseSpec ParseContactCase(const std::string& yaml_text, const std::string
     const std::string side = i == 0 ? "left" : "right";
     const bool wheel_own = i == 0 || spec.right_wheel_given, rail_own = i == 0 || spec.right_rail_given;
     LoadProfile(spec.wheel_refs[i], contact::ProfileKind::kWheel,
-                sources.Where("wheelset.wheels." + std::string(wheel_own ? side : "left") + ".profile"), &setup.wheel[i],
-                diagnostics);
+                sources.Where("wheelset.wheels." + std::string(wheel_own ? side : "left") + ".profile"),
+                &setup.wheel[i], diagnostics);
     LoadProfile(spec.rail_refs[i], contact::ProfileKind::kRail,
                 sources.Where("track.rails." + std::string(rail_own ? side : "left") + ".profile"), &setup.rail[i],
                 diagnostics);
@@ -330,7 +337,8 @@ ContactCaseSpec LoadContactCase(const std::string& path, const std::vector<schem
                                 Diagnostics* diagnostics) {
   std::ifstream in(path, std::ios::binary);
   if (!in) {
-    diagnostics->Error({path, 0, 0}, "", fmt::format("cannot read the case file '{}'; expected a readable YAML file", path));
+    diagnostics->Error({path, 0, 0}, "",
+                       fmt::format("cannot read the case file '{}'; expected a readable YAML file", path));
     return {};
   }
   std::ostringstream text;

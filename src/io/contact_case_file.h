@@ -53,17 +53,17 @@
 namespace ferro::io {
 
 struct ContactSweepSpec {
-  double wheel_load{10e3};  ///< N, > 0
-  double speed{2.0};        ///< m/s, > 0
+  double wheel_load{10e3};                                            ///< N, > 0
+  double speed{2.0};                                                  ///< m/s, > 0
   double lateral_from{0.0}, lateral_to{10e-3}, lateral_step{0.5e-3};  ///< m
-  double yaw_from{0.0}, yaw_to{0.0};  ///< rad, spread linearly over the lateral steps
+  double yaw_from{0.0}, yaw_to{0.0};                                  ///< rad, spread linearly over the lateral steps
   std::vector<double> Lateral() const;
   double YawAt(int step, int n_steps) const;
 };
 
 struct ConicitySpec {
-  double lateral_range{12e-3};  ///< m, > 0
-  double lateral_step{0.1e-3};  ///< m, > 0
+  double lateral_range{12e-3};                                                 ///< m, > 0
+  double lateral_step{0.1e-3};                                                 ///< m, > 0
   double amplitude_from{0.5e-3}, amplitude_to{10e-3}, amplitude_step{0.5e-3};  ///< m
 };
 

@@ -20,8 +20,11 @@ struct Unit {
   double to_si;
 };
 constexpr Unit kDistanceUnits[] = {{"m", 1.0}, {"km", 1.0e3}};
-constexpr Unit kValueUnits[] = {{"mm", 1.0e-3}, {"m", 1.0}, {"um", 1.0e-6},
-                                {"\xC2\xB5m", 1.0e-6} /* µ MICRO SIGN */, {"\xCE\xBCm", 1.0e-6} /* μ GREEK MU */};
+constexpr Unit kValueUnits[] = {{"mm", 1.0e-3},
+                                {"m", 1.0},
+                                {"um", 1.0e-6},
+                                {"\xC2\xB5m", 1.0e-6} /* µ MICRO SIGN */,
+                                {"\xCE\xBCm", 1.0e-6} /* μ GREEK MU */};
 
 /* Parses "<prefix>_<unit>"; returns the factor to SI or 0 with `message` set. */
 double ParseUnitColumn(const std::string& column, std::string_view prefix, const Unit* units, size_t n_units,
@@ -45,7 +48,8 @@ double ParseUnitColumn(const std::string& column, std::string_view prefix, const
     known += (known.empty() ? "" : ", ") + std::string(units[i].name);
   }
   if (std::string(prefix) == "value") known += ", µm";
-  *message = fmt::format("unknown {} unit '{}'; expected one of {}, got '{}'", prefix, std::string(unit), known, column);
+  *message =
+      fmt::format("unknown {} unit '{}'; expected one of {}, got '{}'", prefix, std::string(unit), known, column);
   return 0.0;
 }
 
@@ -80,9 +84,9 @@ bool ReadMeasuredIrregularity(const std::string& path, const SourceLocation& ref
   if (!parsed || diagnostics->error_count() > errors_before) return false;
 
   if (table.rows.size() < 2) {
-    diagnostics->Error({path, table.row_lines.empty() ? header_line : table.row_lines.back(), 1}, kKey,
-                       fmt::format("too few samples; expected at least 2 data rows after the header, got {}",
-                                   table.rows.size()));
+    diagnostics->Error(
+        {path, table.row_lines.empty() ? header_line : table.row_lines.back(), 1}, kKey,
+        fmt::format("too few samples; expected at least 2 data rows after the header, got {}", table.rows.size()));
     return false;
   }
   spec->s.reserve(table.rows.size());

@@ -37,6 +37,9 @@ const std::vector<std::pair<const char*, mb::ForceType>> kElementTypes = {
     {"series_spring", mb::ForceType::kSeriesSpring},
     {"bump_stop", mb::ForceType::kBumpStop}};
 
+// clang-format off
+// The schema declaration below is a table, one key per call with its fields on a line or two;
+// clang-format (14 to 19) would put every designated field on a line of its own.
 /* Three numbers: a position, velocity or direction in the file's frame. */
 NumbersField Vector3(const char* key, Vec3* v, const char* unit, const char* doc, bool required = false) {
   return {.key = key, .values = v->data(), .count = 3, .unit = schema::SiUnit(unit), .required = required, .doc = doc};
@@ -303,6 +306,7 @@ void DeclareSimulation(Archive* a, mb::SimulationSpec* s) {
            .doc = "solve the rest position before the run (velocities set to 0)"});
   a->Integer({.key = "vtk_every", .value = &s->vtk_every, .min = 0, .doc = "write VTK every N output steps (0: none)"});
 }
+// clang-format on
 
 bool ReadText(const std::string& path, std::string* text) {
   std::error_code ec;
@@ -331,13 +335,15 @@ SplitOverrides SplitSubsystemOverrides(const std::vector<schema::Override>& over
   SplitOverrides out;
   for (const schema::Override& o : overrides) {
     const std::string& k = o.key_path;
-    const std::size_t file_at = k.compare(0, kPrefix.size(), kPrefix) == 0 ? k.find(kFile, kPrefix.size()) : std::string::npos;
+    const std::size_t file_at =
+        k.compare(0, kPrefix.size(), kPrefix) == 0 ? k.find(kFile, kPrefix.size()) : std::string::npos;
     if (file_at == std::string::npos || file_at == kPrefix.size()) {
       out.own.push_back(o);
       continue;
     }
     const std::string name = k.substr(kPrefix.size(), file_at - kPrefix.size());
-    auto entry = std::find_if(out.by_subsystem.begin(), out.by_subsystem.end(), [&](const auto& e) { return e.first == name; });
+    auto entry =
+        std::find_if(out.by_subsystem.begin(), out.by_subsystem.end(), [&](const auto& e) { return e.first == name; });
     if (entry == out.by_subsystem.end()) entry = out.by_subsystem.insert(entry, {name, {}});
     entry->second.push_back(schema::Override{k.substr(file_at + kFile.size()), o.value});
   }
@@ -355,9 +361,10 @@ void ReportUnusedSubsystemOverrides(const mb::ModelFileSpec& file, const SplitOv
     const std::string key = fmt::format("subsystems.{}.file.{}", name, overrides.front().key_path);
     if (std::find(names.begin(), names.end(), name) == names.end()) {
       const auto match = ClosestMatch(name, names);
-      diagnostics->Error(SourceLocation{schema::internal::kSetFile, 0, 0}, key,
-                         fmt::format("subsystem '{}' is not defined in {}; expected one of {}{}", name, file.file,
-                                     JoinBraced(names), match ? fmt::format("; hint: did you mean '{}'?", *match) : ""));
+      diagnostics->Error(
+          SourceLocation{schema::internal::kSetFile, 0, 0}, key,
+          fmt::format("subsystem '{}' is not defined in {}; expected one of {}{}", name, file.file, JoinBraced(names),
+                      match ? fmt::format("; hint: did you mean '{}'?", *match) : ""));
     } else {
       diagnostics->Error(SourceLocation{schema::internal::kSetFile, 0, 0}, key,
                          fmt::format("subsystem '{}' is used by no instance (its file is not read), or its file is "
@@ -373,7 +380,7 @@ void ReportUnusedSubsystemOverrides(const mb::ModelFileSpec& file, const SplitOv
 void LoadSubsystems(mb::ModelSpec* spec, std::size_t f, const std::string& base_dir, const SplitOverrides& split,
                     Diagnostics* diagnostics) {
   std::vector<std::string> delivered;  // subsystem names whose overrides reached their file
-  std::vector<std::string> failed;  // reported once, not for every instance
+  std::vector<std::string> failed;     // reported once, not for every instance
   for (std::size_t k = 0; k < spec->files[f].instances.size(); ++k) {
     auto& subsystems = spec->files[f].subsystems;
     const std::string& wanted = spec->files[f].instances[k].subsystem;
@@ -404,15 +411,17 @@ void LoadSubsystems(mb::ModelSpec* spec, std::size_t f, const std::string& base_
       const SplitOverrides sub_split =
           SplitSubsystemOverrides(given == split.by_subsystem.end() ? std::vector<schema::Override>{} : given->second);
       if (given != split.by_subsystem.end()) delivered.push_back(wanted);
-      if (!schema::ParseAndReadSchema(text, path, sub_split.own, [&sub](Archive* a) { DeclareMbsSubsystem(a, &sub); },
-                                      diagnostics, &sub.sources)) {
+      if (!schema::ParseAndReadSchema(
+              text, path, sub_split.own, [&sub](Archive* a) { DeclareMbsSubsystem(a, &sub); }, diagnostics,
+              &sub.sources)) {
         failed.push_back(wanted);
         continue;
       }
       spec->files.push_back(std::move(sub));
       index = static_cast<int>(spec->files.size()) - 1;
       spec->files[f].subsystems[si].second.file_index = index;
-      LoadSubsystems(spec, static_cast<std::size_t>(index), fs::path(path).parent_path().string(), sub_split, diagnostics);
+      LoadSubsystems(spec, static_cast<std::size_t>(index), fs::path(path).parent_path().string(), sub_split,
+                     diagnostics);
     } else {
       s->second.file_index = index;
     }
@@ -427,11 +436,13 @@ void DeclareMbsSubsystem(Archive* a, mb::ModelFileSpec* file) { DeclareContent(a
 void DeclareMbsModel(Archive* a, mb::ModelSpec* spec) {
   a->Numbers(Vector3("gravity", &spec->gravity_W, "m/s²", "g in the world (assembly file only)"));
   DeclareContent(a, &spec->files.front());
-  a->Map({.key = "simulation", .declare = [spec](Archive* m) { DeclareSimulation(m, &spec->simulation); },
+  a->Map({.key = "simulation",
+          .declare = [spec](Archive* m) { DeclareSimulation(m, &spec->simulation); },
           .doc = "the integrator (CVODE) and the outputs (assembly file only)"});
 }
 
-std::string FormatResolvedMbsModel(const mb::Model& model, const mb::State& initial, const mb::SimulationSpec& simulation) {
+std::string FormatResolvedMbsModel(const mb::Model& model, const mb::State& initial,
+                                   const mb::SimulationSpec& simulation) {
   mb::ModelSpec resolved = mb::ResolvedSpec(model, initial, simulation);
   return schema::EchoSchema([&resolved](Archive* a) { DeclareMbsModel(a, &resolved); }) +
          fmt::format("# {} bodies, {} joints ({} constraint equations), {} force elements\n", model.num_bodies(),
@@ -444,8 +455,9 @@ MbsSpec ParseMbsModel(const std::string& yaml_text, const std::string& virtual_p
   mb::ModelSpec& spec = out.spec;
   spec.files.front().file = virtual_path;
   const SplitOverrides split = SplitSubsystemOverrides(overrides);
-  if (!schema::ParseAndReadSchema(yaml_text, virtual_path, split.own, [&spec](Archive* a) { DeclareMbsModel(a, &spec); },
-                                  diagnostics, &spec.files.front().sources))
+  if (!schema::ParseAndReadSchema(
+          yaml_text, virtual_path, split.own, [&spec](Archive* a) { DeclareMbsModel(a, &spec); }, diagnostics,
+          &spec.files.front().sources))
     return out;
   LoadSubsystems(&spec, 0, base_dir.empty() ? std::string(".") : base_dir, split, diagnostics);
   out.simulation = spec.simulation.config;
@@ -458,7 +470,8 @@ MbsSpec ParseMbsModel(const std::string& yaml_text, const std::string& virtual_p
   return out;
 }
 
-MbsSpec LoadMbsModel(const std::string& path, const std::vector<schema::Override>& overrides, Diagnostics* diagnostics) {
+MbsSpec LoadMbsModel(const std::string& path, const std::vector<schema::Override>& overrides,
+                     Diagnostics* diagnostics) {
   std::string text;
   if (!ReadText(path, &text)) {
     diagnostics->Error(SourceLocation{path, 0, 0}, "", "cannot read the model file");

@@ -30,12 +30,12 @@ namespace ferro::io {
 
 /// A multibody model read from file, ready to run.
 struct MbsSpec {
-  multibody::ModelSpec spec{};          ///< the files as read (subsystem files included).
+  multibody::ModelSpec spec{};  ///< the files as read (subsystem files included).
   multibody::Model model{};
-  multibody::State initial{};           ///< assembled (Φ = 0, Φ̇ = 0) at t = 0.
+  multibody::State initial{};  ///< assembled (Φ = 0, Φ̇ = 0) at t = 0.
   multibody::SimulationConfig simulation{};
-  bool static_equilibrium{false};       ///< solve the rest position before the run.
-  int vtk_every{1};                     ///< write VTK every N output steps (0 = none).
+  bool static_equilibrium{false};  ///< solve the rest position before the run.
+  int vtk_every{1};                ///< write VTK every N output steps (0 = none).
   /// The resolved model as a model file (echo): instances expanded, world coordinates at the
   /// assembled configuration, defaults written; reading it back gives the same model.
   std::string resolved{};
@@ -49,14 +49,12 @@ void DeclareMbsSubsystem(schema::Archive* a, multibody::ModelFileSpec* file);
 /// Reads, parses and validates the model file at `path`; subsystem files are resolved against
 /// the folder of the file that names them. `overrides` apply to the main file only.
 /// @returns the spec, meaningful only if !diagnostics->has_errors().
-MbsSpec LoadMbsModel(const std::string& path, const std::vector<schema::Override>& overrides,
-                     Diagnostics* diagnostics);
+MbsSpec LoadMbsModel(const std::string& path, const std::vector<schema::Override>& overrides, Diagnostics* diagnostics);
 
 /// Same from a string: `virtual_path` names it in messages; subsystem files are resolved
 /// against `base_dir` (the current directory if empty).
-MbsSpec ParseMbsModel(const std::string& yaml_text, const std::string& virtual_path,
-                      const std::string& base_dir, const std::vector<schema::Override>& overrides,
-                      Diagnostics* diagnostics);
+MbsSpec ParseMbsModel(const std::string& yaml_text, const std::string& virtual_path, const std::string& base_dir,
+                      const std::vector<schema::Override>& overrides, Diagnostics* diagnostics);
 
 /// The compiled model as a model file (multibody::ResolvedSpec echoed with DeclareMbsModel),
 /// closed by a comment line counting its bodies, joints and elements.

@@ -14,9 +14,8 @@ std::vector<KeyReference> ModelFileKeyReferences() {
   {
     RunFileSpec spec;
     const std::string base_dir = ".";
-    out.push_back({"run-file", schema::DocumentSchema("Run file keys", [&](schema::Archive* a) {
-                     DeclareRunFile(a, &spec, &base_dir);
-                   })});
+    out.push_back({"run-file", schema::DocumentSchema(
+                                   "Run file keys", [&](schema::Archive* a) { DeclareRunFile(a, &spec, &base_dir); })});
   }
   {
     ContactCaseSpec spec;
@@ -27,9 +26,8 @@ std::vector<KeyReference> ModelFileKeyReferences() {
   }
   {
     multibody::ModelSpec spec;
-    out.push_back({"mbs-model", schema::DocumentSchema("Multibody model file keys", [&](schema::Archive* a) {
-                     DeclareMbsModel(a, &spec);
-                   })});
+    out.push_back({"mbs-model", schema::DocumentSchema("Multibody model file keys",
+                                                       [&](schema::Archive* a) { DeclareMbsModel(a, &spec); })});
   }
   {
     TrackFileSpec spec;

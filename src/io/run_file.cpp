@@ -24,6 +24,9 @@ using schema::MapField;
 using schema::NumberField;
 using schema::TextField;
 
+// clang-format off
+// The schema declaration below is a table, one key per call with its fields on a line or two;
+// clang-format (14 to 19) would put every designated field on a line of its own.
 void DeclareRailBody(Archive* a, cosim::RailBodySpec* b) {
   a->Number({.key = "mass", .value = &b->mass, .noun = "a mass", .unit = schema::SiUnit("kg"),
              .range = schema::AboveUpTo(0.0, 1e4), .doc = "per wheel (Jenkins et al. 1974)"});
@@ -223,19 +226,22 @@ void DeclareRunFile(schema::Archive* a, RunFileSpec* spec, const std::string* ba
   a->Map({.key = "stability_diagram", .declare = [spec](Archive* m) { DeclareStabilityDiagram(m, &spec->stability_diagram); },
           .doc = "the runs of `ferro stability-diagram`"});
 }
+// clang-format on
 
 RunFileSpec ParseRunFile(const std::string& yaml_text, const std::string& virtual_path, const std::string& base_dir,
                          const std::vector<schema::Override>& overrides, Diagnostics* diagnostics) {
   RunFileSpec out;
   out.run.file = virtual_path;
   out.run.where = SourceLocation{virtual_path, 1, 1};
-  schema::ParseAndReadSchema(yaml_text, virtual_path, overrides,
-                             [&](Archive* a) { DeclareRunFile(a, &out, &base_dir); }, diagnostics, &out.sources);
+  schema::ParseAndReadSchema(
+      yaml_text, virtual_path, overrides, [&](Archive* a) { DeclareRunFile(a, &out, &base_dir); }, diagnostics,
+      &out.sources);
   out.run.vehicle.where = out.sources.Where("vehicle", out.run.where);
   return out;
 }
 
-RunFileSpec LoadRunFile(const std::string& path, const std::vector<schema::Override>& overrides, Diagnostics* diagnostics) {
+RunFileSpec LoadRunFile(const std::string& path, const std::vector<schema::Override>& overrides,
+                        Diagnostics* diagnostics) {
   std::ifstream in(path);
   if (!in) {
     diagnostics->Error(SourceLocation{path, 0, 0}, "", "cannot open the run file");

@@ -60,7 +60,8 @@ struct RunFileSpec {
 void DeclareRunFile(schema::Archive* a, RunFileSpec* spec, const std::string* base_dir);
 
 /// Reads and validates the run file (not the files it names).
-RunFileSpec LoadRunFile(const std::string& path, const std::vector<schema::Override>& overrides, Diagnostics* diagnostics);
+RunFileSpec LoadRunFile(const std::string& path, const std::vector<schema::Override>& overrides,
+                        Diagnostics* diagnostics);
 RunFileSpec ParseRunFile(const std::string& yaml_text, const std::string& virtual_path, const std::string& base_dir,
                          const std::vector<schema::Override>& overrides, Diagnostics* diagnostics);
 

@@ -17,12 +17,12 @@
 namespace ferro::io {
 namespace {
 
-using schema::internal::FormatDouble;
-using schema::internal::JoinKeyPath;
 using schema::Archive;
 using schema::ListField;
 using schema::NumberField;
 using schema::Range;
+using schema::internal::FormatDouble;
+using schema::internal::JoinKeyPath;
 using track::RailGeometrySample;
 using track::RailGeometrySpec;
 
@@ -35,8 +35,7 @@ constexpr double kFrameTolerance = 1e-6;   // dimensionless
 /* At most this many frame problems are listed per rail (a wrong CSV repeats them per line). */
 constexpr int kMaxSampleErrorsPerRail = 20;
 
-const std::vector<std::string> kCsvColumns = {"s",  "X",  "Y",  "Z",  "tx", "ty", "tz",
-                                              "nx", "ny", "nz", "bx", "by", "bz"};
+const std::vector<std::string> kCsvColumns = {"s", "X", "Y", "Z", "tx", "ty", "tz", "nx", "ny", "nz", "bx", "by", "bz"};
 
 /* Units of the file that are not SI (the conversions the hand-written reader did, bit for bit). */
 constexpr double kPi = 3.14159265358979323846;
@@ -52,7 +51,8 @@ constexpr long long kMaxNodesPerSegment = 1000;
 constexpr long long kMaxModes = 1000;
 constexpr long long kMaxFrequencies = 100000;
 constexpr double kMaxTrackNodes = 2e6;
-constexpr double kMaxFrequencyHz = 1e5;  // a beam model of a track means nothing far above 10 kHz  // 12e6 DOFs: several GB for K, M and the factorisation
+constexpr double kMaxFrequencyHz =
+    1e5;  // a beam model of a track means nothing far above 10 kHz  // 12e6 DOFs: several GB for K, M and the factorisation
 /* Moduli of the materials of a track (timber ~1e10 Pa, concrete ~4e10, steel 2.1e11): outside this
    range the value is in the wrong unit, not a material. */
 constexpr Range kPlausibleModulus{1e8, 1e13, false, false};
@@ -75,8 +75,10 @@ bool ParseRatio(const std::string& text, double* tan) {
 const std::vector<std::pair<const char*, track::RailSide>> kRailSides = {{"left", track::RailSide::kLeft},
                                                                          {"right", track::RailSide::kRight}};
 const std::vector<std::pair<const char*, track::TransitionShape>> kShapes = {
-    {"linear", track::TransitionShape::kLinear}, {"clothoid", track::TransitionShape::kLinear},
-    {"bloss", track::TransitionShape::kBloss},   {"cosine", track::TransitionShape::kCosine},
+    {"linear", track::TransitionShape::kLinear},
+    {"clothoid", track::TransitionShape::kLinear},
+    {"bloss", track::TransitionShape::kBloss},
+    {"cosine", track::TransitionShape::kCosine},
     {"sinusoidal", track::TransitionShape::kSinusoidal}};
 const std::vector<std::pair<const char*, track::IrregularityComponent>> kComponents = {
     {"vertical_profile", track::IrregularityComponent::kVerticalProfile},
@@ -88,7 +90,8 @@ const std::vector<std::pair<const char*, track::IrregularityComponent>> kCompone
    index or the items before). */
 template <typename T, typename F>
 ListField Items(const char* key, std::vector<T>* list, F item, const char* noun, const char* doc) {
-  ListField f = schema::ListOf(key, list, [](Archive*, T*) {}, doc);
+  ListField f = schema::ListOf(
+      key, list, [](Archive*, T*) {}, doc);
   f.item = [list, item](std::size_t i, Archive* a) { item(a, list, i); };
   f.item_noun = noun;
   return f;
@@ -125,6 +128,9 @@ void OptionalNumber(Archive* a, const NumberField& f, bool* present, const char*
 /* ---------------------------------------------------------------------------------------- */
 /* Beams and spring–dampers.                                                                 */
 
+// clang-format off
+// The schema declaration below is a table, one key per call with its fields on a line or two;
+// clang-format (14 to 19) would put every designated field on a line of its own.
 void DeclareRayleigh(Archive* a, track::RayleighSpec* r) {
   a->Locate("", &r->where);
   a->Number({.key = "mass_coefficient", .value = &r->mass_coefficient, .noun = "a coefficient", .unit = Si("1/s"),
@@ -1027,6 +1033,7 @@ void DeclareTrackModel(Archive* a, TrackFileSpec* file, const std::string* base_
                  "`measured`, `synthetic`",
           .present = &s->irregularities.present});
 }
+// clang-format on
 
 namespace {
 
@@ -1046,7 +1053,8 @@ void CrossCheck(const TrackFileSpec& file, std::size_t first_item, Diagnostics* 
     for (const auto& entry : entries) names.push_back(entry.first);
     std::string message = fmt::format("{} '{}' is not defined; expected one of the {} {}, got '{}'", kind, name, table,
                                       schema::internal::JoinBraced(names), name);
-    if (const auto match = schema::internal::ClosestMatch(name, names)) message += fmt::format("; hint: did you mean '{}'?", *match);
+    if (const auto match = schema::internal::ClosestMatch(name, names))
+      message += fmt::format("; hint: did you mean '{}'?", *match);
     d->Error(at(path), path, message);
   };
   double types_length = 0.0;
@@ -1063,13 +1071,15 @@ void CrossCheck(const TrackFileSpec& file, std::size_t first_item, Diagnostics* 
               spec.sleeper_geometries);
   /* The track types cover the geometry; loads and outputs are on the track. */
   if (file.geometry_length && types_ok && std::abs(*file.geometry_length - types_length) > kLengthTolerance) {
-    d->Error(at("track_types"), "track_types",
-             fmt::format("the track types do not cover the geometry; expected lengths adding up to the geometry's "
-                         "length {} m (within {} m), got {} m; hint: change a track type's length or the geometry",
-                         FormatDouble(*file.geometry_length), FormatDouble(kLengthTolerance), FormatDouble(types_length)));
+    d->Error(
+        at("track_types"), "track_types",
+        fmt::format("the track types do not cover the geometry; expected lengths adding up to the geometry's "
+                    "length {} m (within {} m), got {} m; hint: change a track type's length or the geometry",
+                    FormatDouble(*file.geometry_length), FormatDouble(kLengthTolerance), FormatDouble(types_length)));
   }
-  const std::optional<double> total =
-      file.geometry_length ? file.geometry_length : types_ok ? std::optional<double>(types_length) : std::nullopt;
+  const std::optional<double> total = file.geometry_length ? file.geometry_length
+                                      : types_ok           ? std::optional<double>(types_length)
+                                                           : std::nullopt;
   const auto on_track = [&](const std::string& path, double s, const char* what) {
     if (!total || (s >= 0.0 && s <= *total)) return;
     d->Error(at(path), path,
@@ -1118,12 +1128,12 @@ void CrossCheck(const TrackFileSpec& file, std::size_t first_item, Diagnostics* 
       if (!(l.s0 >= 0.0 && l.s0 <= *total) || (s_end >= 0.0 && s_end <= *total)) continue;
       const double t_leave = ((dyn.speed > 0.0 ? *total : 0.0) - l.s0) / dyn.speed;
       const std::string path = "dynamic_analysis.duration";
-      d->Error(at(path), path,
-               fmt::format("moving load '{}' leaves the track at t = {} s; expected every load on the track until the "
-                           "end, s0 + v·duration in [0, {}] m, got {} m; hint: a duration <= {} s, or another s0 or "
-                           "speed_kmh",
-                           l.name, FormatDouble(t_leave), FormatDouble(*total), FormatDouble(s_end),
-                           FormatDouble(t_leave)));
+      d->Error(
+          at(path), path,
+          fmt::format("moving load '{}' leaves the track at t = {} s; expected every load on the track until the "
+                      "end, s0 + v·duration in [0, {}] m, got {} m; hint: a duration <= {} s, or another s0 or "
+                      "speed_kmh",
+                      l.name, FormatDouble(t_leave), FormatDouble(*total), FormatDouble(s_end), FormatDouble(t_leave)));
     }
   for (std::size_t i = 0; i < dyn.output_points.size(); ++i)
     on_track(fmt::format("dynamic_analysis.outputs.points[{}].s", i), dyn.output_points[i].s, "");
@@ -1143,7 +1153,8 @@ void CrossCheck(const TrackFileSpec& file, std::size_t first_item, Diagnostics* 
         d->Warning(t.pad.where, fmt::format("sleeper_types.{}.pad.damping", name), "non-zero pad damping; " + why);
     for (const auto& [name, f] : spec.foundation_types)
       if (!f.support.damping.isZero(0.0))
-        d->Warning(f.support.where, fmt::format("foundation_types.{}.damping", name), "non-zero foundation damping; " + why);
+        d->Warning(f.support.where, fmt::format("foundation_types.{}.damping", name),
+                   "non-zero foundation damping; " + why);
     const auto beam = [&](const track::BeamSectionSpec& s, const std::string& path) {
       if (s.rayleigh.mass_coefficient != 0.0 || s.rayleigh.stiffness_coefficient != 0.0)
         d->Warning(s.rayleigh.where, path + ".rayleigh", "non-zero per-element Rayleigh coefficients; " + why);
@@ -1211,9 +1222,9 @@ track::TrackSpec ParseTrackModel(const std::string& yaml_text, const std::string
   spec.name = std::filesystem::path(virtual_path).stem().string();
   spec.constants.where = spec.damping.where = spec.static_analysis.where = spec.where;
   const std::size_t first_item = diagnostics->items().size();
-  if (!schema::ParseAndReadSchema(yaml_text, virtual_path, overrides,
-                                  [&](Archive* a) { DeclareTrackModel(a, &file, &base_dir, diagnostics); }, diagnostics,
-                                  &file.sources))
+  if (!schema::ParseAndReadSchema(
+          yaml_text, virtual_path, overrides, [&](Archive* a) { DeclareTrackModel(a, &file, &base_dir, diagnostics); },
+          diagnostics, &file.sources))
     return spec;
   /* The data types know their names; a rail's code defaults to it. */
   for (auto& [name, r] : spec.rail_types) {

@@ -53,8 +53,7 @@ struct TrackFileSpec {
 /// (schema/schema.h). Files it names are resolved against `*base_dir`; problems found while the
 /// geometry is generated or the measured records are read go to `diagnostics` (null when the
 /// archive does not read).
-void DeclareTrackModel(schema::Archive* a, TrackFileSpec* file, const std::string* base_dir,
-                       Diagnostics* diagnostics);
+void DeclareTrackModel(schema::Archive* a, TrackFileSpec* file, const std::string* base_dir, Diagnostics* diagnostics);
 
 /// Reads, parses and validates the model file at `path`; relative CSV paths are resolved
 /// against the file's folder. Every problem is reported to `diagnostics`.
@@ -65,8 +64,7 @@ track::TrackSpec LoadTrackModel(const std::string& path, const std::vector<schem
 /// Same as LoadTrackModel, from a string: `virtual_path` names the text in messages and
 /// relative CSV paths are resolved against `base_dir` (the current directory if empty).
 track::TrackSpec ParseTrackModel(const std::string& yaml_text, const std::string& virtual_path,
-                                 const std::string& base_dir,
-                                 const std::vector<schema::Override>& overrides,
+                                 const std::string& base_dir, const std::vector<schema::Override>& overrides,
                                  Diagnostics* diagnostics);
 
 /// The fully resolved model, defaults included, as YAML text (for `ferro check` and the echo at

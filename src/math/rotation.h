@@ -56,8 +56,7 @@ inline Vec4 RotateInBodyFrame(const Vec4& p, const Vec3& theta_B) {
   const Eigen::Quaterniond q(p[0], p[1], p[2], p[3]);
   const double angle = theta_B.norm();
   const Eigen::Quaterniond dq =
-      angle > 0.0 ? Eigen::Quaterniond(Eigen::AngleAxisd(angle, theta_B / angle))
-                  : Eigen::Quaterniond::Identity();
+      angle > 0.0 ? Eigen::Quaterniond(Eigen::AngleAxisd(angle, theta_B / angle)) : Eigen::Quaterniond::Identity();
   const Eigen::Quaterniond r = (q * dq).normalized();
   return Vec4(r.w(), r.x(), r.y(), r.z());
 }

@@ -94,16 +94,13 @@ std::string FindNonFinite(const Model& model, const double* y, int num_aux) {
 
 }  // namespace
 
-Simulator::Simulator(const Model& model, const SimulationConfig& config)
-    : model_(model), config_(config) {
-  FERRO_THROW_UNLESS(config.t_end > 0.0 && config.output_step > 0.0,
-                     "t_end and output_step must be > 0");
+Simulator::Simulator(const Model& model, const SimulationConfig& config) : model_(model), config_(config) {
+  FERRO_THROW_UNLESS(config.t_end > 0.0 && config.output_step > 0.0, "t_end and output_step must be > 0");
   // Checked in floating point: the sample count of a huge ratio does not fit a long.
   FERRO_THROW_UNLESS(config.t_end / config.output_step <= kMaxOutputSamples,
                      fmt::format("expected t_end / output_step <= {:.0e}, got {:.6g}", kMaxOutputSamples,
                                  config.t_end / config.output_step));
-  FERRO_THROW_UNLESS(config.relative_tolerance > 0.0 && config.absolute_tolerance > 0.0,
-                     "tolerances must be > 0");
+  FERRO_THROW_UNLESS(config.relative_tolerance > 0.0 && config.absolute_tolerance > 0.0, "tolerances must be > 0");
   loads_.f_W.assign(model.num_bodies(), Vec3::Zero());
   loads_.t_W.assign(model.num_bodies(), Vec3::Zero());
   total_loads_ = loads_;
@@ -115,8 +112,7 @@ Simulator::Simulator(const Model& model, const SimulationConfig& config)
 Simulator::~Simulator() = default;
 
 void Simulator::SetExternalForce(BodyIndex body, const Vec3& f_W, const Vec3& t_W) {
-  FERRO_THROW_UNLESS(!body.is_ground() && body.value < model_.num_bodies(),
-                     "SetExternalForce: not a body index");
+  FERRO_THROW_UNLESS(!body.is_ground() && body.value < model_.num_bodies(), "SetExternalForce: not a body index");
   loads_.f_W[body.value] = f_W;
   loads_.t_W[body.value] = t_W;
 }
@@ -194,8 +190,9 @@ void Simulator::Integrate(const State& initial, const Continuation* from, const 
   y[at.energy + 1] = from != nullptr ? from->external_work : 0.0;
   if (from != nullptr) rhs_evaluations_ = from->rhs_evaluations;
   restart_requested_ = false;
-  FERRO_THROW_UNLESS(initial.aux.size() == num_aux_,
-                     fmt::format("Run: the initial state holds {} auxiliary states, expected {}", initial.aux.size(), num_aux_));
+  FERRO_THROW_UNLESS(
+      initial.aux.size() == num_aux_,
+      fmt::format("Run: the initial state holds {} auxiliary states, expected {}", initial.aux.size(), num_aux_));
   for (int i = 0; i < num_aux_; ++i) y[at.aux + i] = initial.aux[i];
   for (int i = 0; i < size; ++i) atol[i] = config_.absolute_tolerance;
   for (int i = 0; i < num_aux_; ++i) atol[at.aux + i] = aux_atol_;
@@ -276,8 +273,7 @@ void Simulator::Integrate(const State& initial, const Continuation* from, const 
     if (flag < 0) {
       std::string why = data.error.empty() ? std::string(CVodeGetReturnFlagName(flag)) : data.error;
       throw NumericalError(fmt::format(
-          "t = {:.6g} s (CVODE step {}): the multibody integration failed: {}; hint: {}", t_reached, steps,
-          why,
+          "t = {:.6g} s (CVODE step {}): the multibody integration failed: {}; hint: {}", t_reached, steps, why,
           flag == CV_TOO_MUCH_WORK
               ? "the model is probably stiff: use method: bdf (simulation.method in a multibody file, "
                 "vehicle_integrator.method in a run file), or raise simulation.max_steps_per_output"
@@ -286,18 +282,18 @@ void Simulator::Integrate(const State& initial, const Continuation* from, const 
     }
     const std::string bad = FindNonFinite(model_, y, num_aux_);
     if (!bad.empty()) {
-      throw NumericalError(fmt::format(
-          "t = {:.6g} s (CVODE step {}): non-finite value in {}; hint: check the stiffness and mass "
-          "values, or reduce the tolerances",
-          t_reached, steps, bad));
+      throw NumericalError(
+          fmt::format("t = {:.6g} s (CVODE step {}): non-finite value in {}; hint: check the stiffness and mass "
+                      "values, or reduce the tolerances",
+                      t_reached, steps, bad));
     }
     data.error.clear();  // a recoverable RHS failure that CVODE got past is not this output's cause
     if (!report(t_reached)) return;
   }
 }
 
-StaticResult SolveStaticEquilibrium(const Model& model, const ExternalLoads* loads,
-                                    const StaticConfig& config, State* state) {
+StaticResult SolveStaticEquilibrium(const Model& model, const ExternalLoads* loads, const StaticConfig& config,
+                                    State* state) {
   /* Unknowns: the position increments x (6n: translations, body-frame rotations) and the
      multipliers λ (m). Residual R = [h(q) − D(q)ᵀ λ ; s Φ(q)] at v = 0 (s scales the
      constraint rows to forces). Damped Gauss–Newton (Levenberg–Marquardt) steps with the

@@ -29,12 +29,12 @@ inline constexpr double kMaxOutputSamples = 1e7;
 /// Integrator settings (the `simulation:` block of the model file).
 struct SimulationConfig {
   enum class Method { kAdams, kBdf };
-  Method method{Method::kAdams};  ///< "adams" (non-stiff) or "bdf" (stiff).
-  double t_end{1.0};              ///< s, > 0.
-  double output_step{0.01};       ///< communication interval Δt in s, > 0.
-  double relative_tolerance{1e-6};   ///< > 0.
-  double absolute_tolerance{1e-8};   ///< on positions (m), velocities (m/s), > 0.
-  double max_step{0.0};           ///< s, ≥ 0; 0 = no limit.
+  Method method{Method::kAdams};      ///< "adams" (non-stiff) or "bdf" (stiff).
+  double t_end{1.0};                  ///< s, > 0.
+  double output_step{0.01};           ///< communication interval Δt in s, > 0.
+  double relative_tolerance{1e-6};    ///< > 0.
+  double absolute_tolerance{1e-8};    ///< on positions (m), velocities (m/s), > 0.
+  double max_step{0.0};               ///< s, ≥ 0; 0 = no limit.
   long max_steps_per_output{100000};  ///< internal steps allowed per Δt, ≥ 1.
   /// Never step past a communication time (CVODE stop time): needed when the applied forces
   /// change at the communication times (co-simulation), so that no internal step uses the
@@ -44,8 +44,8 @@ struct SimulationConfig {
 
 /// Static equilibrium settings.
 struct StaticConfig {
-  double force_tolerance{1e-6};   ///< converged when |h − Dᵀλ|∞ ≤ this × (1 + max m|g|) (N, N m) and |Φ|∞ ≤ 1e-10.
-  int max_iterations{100};        ///< ≥ 1.
+  double force_tolerance{1e-6};  ///< converged when |h − Dᵀλ|∞ ≤ this × (1 + max m|g|) (N, N m) and |Φ|∞ ≤ 1e-10.
+  int max_iterations{100};  ///< ≥ 1.
 };
 
 /// Result of a static solve.
@@ -61,8 +61,8 @@ struct StaticResult {
 /// Levenberg–Marquardt steps when a Newton step does not reduce the residual. Moves state->q.
 /// Directions without stiffness (a free wheel spin) are left where they are. Check
 /// StaticResult::converged: a mechanism held by nothing has no equilibrium.
-StaticResult SolveStaticEquilibrium(const Model& model, const ExternalLoads* loads,
-                                    const StaticConfig& config, State* state);
+StaticResult SolveStaticEquilibrium(const Model& model, const ExternalLoads* loads, const StaticConfig& config,
+                                    State* state);
 
 /// What Run reports at each communication time.
 struct OutputSample {
@@ -70,11 +70,11 @@ struct OutputSample {
   const Workspace* workspace{nullptr};  ///< accelerations, λ, element outputs at `state`.
   const std::vector<JointReaction>* reactions{nullptr};
   Energy energy{};
-  double dissipated{0.0};      ///< E_d (J) since t0.
-  double external_work{0.0};   ///< W_a (J) since t0: actuators, drivers, external loads.
-  long steps{0};               ///< CVODE steps so far (over every restart).
+  double dissipated{0.0};     ///< E_d (J) since t0.
+  double external_work{0.0};  ///< W_a (J) since t0: actuators, drivers, external loads.
+  long steps{0};              ///< CVODE steps so far (over every restart).
   long rhs_evaluations{0};
-  long output_index{0};        ///< k of t_k = t0 + k Δt (0 at the start).
+  long output_index{0};  ///< k of t_k = t0 + k Δt (0 at the start).
 };
 
 /// Where a Run continues an earlier one that stopped at a communication time (a checkpoint,
@@ -82,10 +82,10 @@ struct OutputSample {
 /// run must have restarted its integrator at that time (Simulator::RequestRestart) for the two to
 /// agree bit for bit.
 struct Continuation {
-  double t0{0.0};               ///< the first run's start, s: t_k = t0 + k Δt.
-  long output_index{0};         ///< k of the state given to Run.
-  double dissipated{0.0};       ///< E_d there, J.
-  double external_work{0.0};    ///< W_a there, J.
+  double t0{0.0};             ///< the first run's start, s: t_k = t0 + k Δt.
+  long output_index{0};       ///< k of the state given to Run.
+  double dissipated{0.0};     ///< E_d there, J.
+  double external_work{0.0};  ///< W_a there, J.
   long steps{0};
   long rhs_evaluations{0};
 };

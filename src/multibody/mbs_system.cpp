@@ -32,8 +32,7 @@ struct Scalar {
   Row12 D{Row12::Zero()};
 };
 
-void PointKin(const State& state, const Workspace& ws, BodyIndex b, int side, const Vec3& s_B,
-              Kin* k) {
+void PointKin(const State& state, const Workspace& ws, BodyIndex b, int side, const Vec3& s_B, Kin* k) {
   k->J.setZero();
   if (b.is_ground()) {
     k->val = s_B;
@@ -144,8 +143,7 @@ double DamperLaw(const ForceElement& e, double rate) {
   return e.damping_table.empty() ? e.damping * rate : e.damping_table.Eval(rate);
 }
 
-void CalcElement(const Model& model, const State& state, const ForceElement& e, Workspace* ws,
-                 ForceOutput* out) {
+void CalcElement(const Model& model, const State& state, const ForceElement& e, Workspace* ws, ForceOutput* out) {
   Vec3 p_i, p_j;
   Mat3 R_i, R_j;
   FrameInWorld(model, state, *ws, e.body_i, e.frame_i, &p_i, &R_i);
@@ -372,8 +370,8 @@ void AddPositionIncrement(const Model& model, const Eigen::Ref<const VecX>& dx, 
   }
 }
 
-void FrameInWorld(const Model& /*model*/, const State& state, const Workspace& ws, BodyIndex b,
-                  const BodyFrame& frame, Vec3* p_WF, Mat3* R_WF) {
+void FrameInWorld(const Model& /*model*/, const State& state, const Workspace& ws, BodyIndex b, const BodyFrame& frame,
+                  Vec3* p_WF, Mat3* R_WF) {
   if (b.is_ground()) {
     *p_WF = frame.p_BF;
     *R_WF = frame.R_BF;
@@ -412,9 +410,7 @@ void CalcConstraints(const Model& model, const State& state, Workspace* ws) {
     jt.motion.Eval(state.t, &g, &g_dot, &g_ddot);
     if (ws->freeze_motion) g_dot = g_ddot = 0.0;
     switch (jt.type) {
-      case JointType::kSpherical:
-        WriteSpherical(d, joint, row, ws);
-        break;
+      case JointType::kSpherical: WriteSpherical(d, joint, row, ws); break;
       case JointType::kRevolute:
         WriteSpherical(d, joint, row, ws);
         WriteRow(Dot(x_i, z_j), joint, row, 3, ws);
@@ -457,8 +453,8 @@ void CalcConstraints(const Model& model, const State& state, Workspace* ws) {
         r.val = C * s.val - S * c.val;
         r.D = C * s.D - S * c.D;
         r.dot = C * s.dot - S * c.dot - g_dot * along;
-        r.quad = C * s.quad - S * c.quad - 2.0 * g_dot * (S * s.dot + C * c.dot) -
-                 g_ddot * along - g_dot * g_dot * r.val;
+        r.quad =
+            C * s.quad - S * c.quad - 2.0 * g_dot * (S * s.dot + C * c.dot) - g_ddot * along - g_dot * g_dot * r.val;
         WriteRow(r, joint, row, 0, ws);
         break;
       }
@@ -466,8 +462,7 @@ void CalcConstraints(const Model& model, const State& state, Workspace* ws) {
   }
 }
 
-void CalcAppliedForces(const Model& model, const State& state, const ExternalLoads* loads,
-                       Workspace* ws) {
+void CalcAppliedForces(const Model& model, const State& state, const ExternalLoads* loads, Workspace* ws) {
   for (int i = 0; i < model.num_bodies(); ++i) {
     const BodyIndex b{i};
     const Body& body = model.bodies[i];
@@ -482,12 +477,10 @@ void CalcAppliedForces(const Model& model, const State& state, const ExternalLoa
       Angular(ws->h, b) += ws->R_WB[i].transpose() * loads->t_W[i];
     }
   }
-  for (size_t e = 0; e < model.elements.size(); ++e)
-    CalcElement(model, state, model.elements[e], ws, &ws->forces[e]);
+  for (size_t e = 0; e < model.elements.size(); ++e) CalcElement(model, state, model.elements[e], ws, &ws->forces[e]);
 }
 
-void CalcAccelerations(const Model& model, const State& state, const ExternalLoads* loads,
-                       Workspace* ws) {
+void CalcAccelerations(const Model& model, const State& state, const ExternalLoads* loads, Workspace* ws) {
   CalcKinematics(model, state, ws);
   CalcConstraints(model, state, ws);
   CalcAppliedForces(model, state, loads, ws);
@@ -515,8 +508,7 @@ void CalcAccelerations(const Model& model, const State& state, const ExternalLoa
       for (const auto& [l, sl] : body_joints[b]) {
         const int nl = NumEquations(model.joints[l].type);
         const Mat6 prod = BkM * ws->D[l].block<6, 6>(0, 6 * sl).transpose();
-        ws->schur.block(model.joints[k].row, model.joints[l].row, nk, nl) +=
-            prod.topLeftCorner(nk, nl);
+        ws->schur.block(model.joints[k].row, model.joints[l].row, nk, nl) += prod.topLeftCorner(nk, nl);
       }
     }
   }
@@ -536,11 +528,11 @@ void CalcAccelerations(const Model& model, const State& state, const ExternalLoa
   }
   ws->llt.compute(ws->schur);
   if (ws->llt.info() != Eigen::Success) {
-    throw NumericalError(fmt::format(
-        "t = {:.6g} s: the constraint matrix D M⁻¹ Dᵀ is singular (the joints became redundant "
-        "or the mechanism reached a singular configuration); check the joints' axes and "
-        "the driving constraints",
-        state.t));
+    throw NumericalError(
+        fmt::format("t = {:.6g} s: the constraint matrix D M⁻¹ Dᵀ is singular (the joints became redundant "
+                    "or the mechanism reached a singular configuration); check the joints' axes and "
+                    "the driving constraints",
+                    state.t));
   }
   ws->lambda = ws->rhs;
   ws->llt.solveInPlace(ws->lambda);
@@ -567,13 +559,11 @@ void CalcPositionDerivative(const Model& model, const State& state, Eigen::Ref<V
     const Vec4 p = EulerParameters(state.q, b);
     Position(qdot, b) = Velocity(state.v, b);
     /* ṗ = ½ Lᵀ ω' plus a first-order pull of |p| back to 1 (rate 1/s). */
-    EulerParameters(qdot, b) =
-        0.5 * EulerL(p).transpose() * AngularVelocity(state.v, b) + (1.0 - p.squaredNorm()) * p;
+    EulerParameters(qdot, b) = 0.5 * EulerL(p).transpose() * AngularVelocity(state.v, b) + (1.0 - p.squaredNorm()) * p;
   }
 }
 
-void CalcJointReactions(const Model& model, const State& state, const Workspace& ws,
-                        std::vector<JointReaction>* out) {
+void CalcJointReactions(const Model& model, const State& state, const Workspace& ws, std::vector<JointReaction>* out) {
   out->resize(model.joints.size());
   for (size_t k = 0; k < model.joints.size(); ++k) {
     const Joint& jt = model.joints[k];
@@ -606,16 +596,14 @@ Energy CalcEnergy(const Model& model, const State& state, const Workspace& ws) {
     const BodyIndex b{i};
     const Body& body = model.bodies[i];
     const Vec3 w = AngularVelocity(state.v, b);
-    e.kinetic += 0.5 * body.mass * Velocity(state.v, b).squaredNorm() +
-                 0.5 * w.dot(body.I_Bcm_B * w);
+    e.kinetic += 0.5 * body.mass * Velocity(state.v, b).squaredNorm() + 0.5 * w.dot(body.I_Bcm_B * w);
     e.gravity -= body.mass * model.gravity_W.dot(Position(state.q, b));
   }
   for (const auto& f : ws.forces) e.elastic += f.energy;
   return e;
 }
 
-double CalcExternalPower(const Model& model, const State& state, const ExternalLoads& loads,
-                         const Workspace& ws) {
+double CalcExternalPower(const Model& model, const State& state, const ExternalLoads& loads, const Workspace& ws) {
   double p = 0.0;
   for (int i = 0; i < model.num_bodies(); ++i) {
     const BodyIndex b{i};
@@ -705,12 +693,12 @@ void AssembleConfiguration(const Model& model, State* state, double tolerance, i
       std::string name = "?";
       for (const auto& jt : model.joints)
         if (row >= jt.row && row < jt.row + NumEquations(jt.type)) name = jt.name;
-      throw NumericalError(fmt::format(
-          "t = {:.6g} s: the joints cannot all be satisfied (largest residual {:.3e} in joint "
-          "'{}' after {} Gauss-Newton iterations): the constraints conflict, or the initial "
-          "positions are far from an assembled configuration; hint: check the joint points and "
-          "axes and the bodies' initial positions",
-          state->t, worst, name, max_iterations));
+      throw NumericalError(
+          fmt::format("t = {:.6g} s: the joints cannot all be satisfied (largest residual {:.3e} in joint "
+                      "'{}' after {} Gauss-Newton iterations): the constraints conflict, or the initial "
+                      "positions are far from an assembled configuration; hint: check the joint points and "
+                      "axes and the bodies' initial positions",
+                      state->t, worst, name, max_iterations));
     }
     const MatX D = DenseJacobian(model, ws);
     const VecX dx = D.completeOrthogonalDecomposition().solve(-ws.phi);

@@ -45,8 +45,8 @@ struct BodyFrame {
 struct Body {
   std::string name{};
   SourceLocation where{};
-  double mass{1.0};                 ///< m in kg, > 0.
-  Mat3 I_Bcm_B{Mat3::Identity()};   ///< inertia at the cm in B, kg m², symmetric positive definite.
+  double mass{1.0};                    ///< m in kg, > 0.
+  Mat3 I_Bcm_B{Mat3::Identity()};      ///< inertia at the cm in B, kg m², symmetric positive definite.
   Vec3 box_size{Vec3::Constant(0.2)};  ///< edge lengths of the box drawn in VTK (m), > 0.
 };
 
@@ -78,12 +78,12 @@ struct Motion {
 /// body i and a frame Fj on body j (coincident in the assembled configuration); its axis is
 /// the z axis of the frames.
 enum class JointType {
-  kSpherical,      ///< 3 equations: origins coincide.
-  kRevolute,       ///< 5: spherical + z_i ∥ z_j (rotation about z only).
-  kTranslational,  ///< 5: z_i ∥ z_j, no motion ⊥ z, no rotation about z (sliding along z).
-  kCylindrical,    ///< 4: translational without the rotation lock (slide and turn about z).
-  kUniversal,      ///< 4: spherical + x_i ⊥ y_j (the cross's arms are x_i and y_j).
-  kFixed,          ///< 6: welded.
+  kSpherical,          ///< 3 equations: origins coincide.
+  kRevolute,           ///< 5: spherical + z_i ∥ z_j (rotation about z only).
+  kTranslational,      ///< 5: z_i ∥ z_j, no motion ⊥ z, no rotation about z (sliding along z).
+  kCylindrical,        ///< 4: translational without the rotation lock (slide and turn about z).
+  kUniversal,          ///< 4: spherical + x_i ⊥ y_j (the cross's arms are x_i and y_j).
+  kFixed,              ///< 6: welded.
   kTranslationDriver,  ///< 1: z_iᵀ(p_Fj − p_Fi) = its initial value + g(t).
   kRotationDriver,     ///< 1: angle of x_j about z_i from x_i = its initial value + g(t).
 };
@@ -99,11 +99,11 @@ struct Joint {
   JointType type{JointType::kSpherical};
   BodyIndex body_i{kGround};
   BodyIndex body_j{kGround};
-  BodyFrame frame_i{};  ///< Fi on body i (in W for the ground).
-  BodyFrame frame_j{};  ///< Fj on body j.
-  Motion motion{};      ///< drivers only.
+  BodyFrame frame_i{};        ///< Fi on body i (in W for the ground).
+  BodyFrame frame_j{};        ///< Fj on body j.
+  Motion motion{};            ///< drivers only.
   double initial_value{0.0};  ///< drivers only: the driven coordinate at t = 0 (m or rad).
-  int row{0};           ///< first row in Φ (set by Model::Finalize).
+  int row{0};                 ///< first row in Φ (set by Model::Finalize).
 };
 
 /// Force elements. Every element reports its scalar force (N or N m), its stored energy (J)
@@ -135,18 +135,18 @@ struct ForceElement {
   BodyIndex body_j{kGround};
   BodyFrame frame_i{};
   BodyFrame frame_j{};
-  double stiffness{0.0};       ///< k in N/m, ≥ 0 (spring-damper, bump stop).
-  double damping{0.0};         ///< c in N s/m, ≥ 0.
-  double free_length{0.0};     ///< l0 in m, ≥ 0 (spring-damper, series); g0 for bump stops.
-  double actuator_force{0.0};  ///< f_a in N (spring-damper).
-  Table force_table{};         ///< f_s(δ) (N vs m): replaces k when not empty (also bump stops).
-  Table damping_table{};       ///< f_d(l̇) (N vs m/s): replaces c when not empty.
+  double stiffness{0.0};          ///< k in N/m, ≥ 0 (spring-damper, bump stop).
+  double damping{0.0};            ///< c in N s/m, ≥ 0.
+  double free_length{0.0};        ///< l0 in m, ≥ 0 (spring-damper, series); g0 for bump stops.
+  double actuator_force{0.0};     ///< f_a in N (spring-damper).
+  Table force_table{};            ///< f_s(δ) (N vs m): replaces k when not empty (also bump stops).
+  Table damping_table{};          ///< f_d(l̇) (N vs m/s): replaces c when not empty.
   Vec6 stiffness6{Vec6::Zero()};  ///< bushing [kx ky kz (N/m), krx kry krz (N m/rad)].
   Vec6 damping6{Vec6::Zero()};    ///< bushing [cx cy cz (N s/m), crx cry crz (N m s/rad)].
   Vec3 preload{Vec3::Zero()};     ///< bushing: force f0 on body j at δ = 0, in Fi (N), e.g. a spring's static load.
   std::vector<double> series_stiffness{};  ///< k_i in N/m, > 0 (series springs).
-  double clearance{0.0};       ///< bump stop clearance in m, ≥ 0.
-  int side{0};                 ///< bump stop: 0 both, +1 only g > 0, −1 only g < 0.
+  double clearance{0.0};                   ///< bump stop clearance in m, ≥ 0.
+  int side{0};                             ///< bump stop: 0 both, +1 only g > 0, −1 only g < 0.
 };
 
 /// External loads on each body, at its centre of mass, in W (e.g. contact forces supplied
@@ -168,14 +168,14 @@ struct State {
 
 /// What a force element does at a State.
 struct ForceOutput {
-  double force{0.0};            ///< scalar force (N), the bushing's |f|.
-  double deflection{0.0};       ///< l − l0, gap excess, or the bushing's |δ| (m).
-  double energy{0.0};           ///< stored energy (J).
-  double dissipated_power{0.0}; ///< W, ≥ 0 for dampers.
-  double actuator_power{0.0};   ///< power delivered by actuators (W).
-  Vec3 f_W{Vec3::Zero()};       ///< force on body j (W), N.
-  Vec3 t_W{Vec3::Zero()};       ///< torque on body j (W), N m (bushings).
-  Vec3 p_i_W{Vec3::Zero()};     ///< attachment points (W), m, for drawing.
+  double force{0.0};             ///< scalar force (N), the bushing's |f|.
+  double deflection{0.0};        ///< l − l0, gap excess, or the bushing's |δ| (m).
+  double energy{0.0};            ///< stored energy (J).
+  double dissipated_power{0.0};  ///< W, ≥ 0 for dampers.
+  double actuator_power{0.0};    ///< power delivered by actuators (W).
+  Vec3 f_W{Vec3::Zero()};        ///< force on body j (W), N.
+  Vec3 t_W{Vec3::Zero()};        ///< torque on body j (W), N m (bushings).
+  Vec3 p_i_W{Vec3::Zero()};      ///< attachment points (W), m, for drawing.
   Vec3 p_j_W{Vec3::Zero()};
 };
 
@@ -198,20 +198,20 @@ struct ModelSpec;
 
 /// All scratch of the kernels, sized once by Model::MakeWorkspace().
 struct Workspace {
-  std::vector<Mat3> R_WB{};       ///< (n_bodies)
-  std::vector<Vec3> w_WB_B{};     ///< (n_bodies)
-  VecX h{};                       ///< (6 n) applied + gyroscopic forces.
-  VecX vdot{};                    ///< (6 n) accelerations.
-  VecX phi{};                     ///< (m) Φ
-  VecX phi_dot{};                 ///< (m) Φ̇
-  VecX gamma{};                   ///< (m) γ (before stabilisation)
-  VecX lambda{};                  ///< (m) multipliers
-  VecX rhs{};                     ///< (m)
+  std::vector<Mat3> R_WB{};                       ///< (n_bodies)
+  std::vector<Vec3> w_WB_B{};                     ///< (n_bodies)
+  VecX h{};                                       ///< (6 n) applied + gyroscopic forces.
+  VecX vdot{};                                    ///< (6 n) accelerations.
+  VecX phi{};                                     ///< (m) Φ
+  VecX phi_dot{};                                 ///< (m) Φ̇
+  VecX gamma{};                                   ///< (m) γ (before stabilisation)
+  VecX lambda{};                                  ///< (m) multipliers
+  VecX rhs{};                                     ///< (m)
   std::vector<Eigen::Matrix<double, 6, 12>> D{};  ///< (n_joints) rows × [body i | body j]
-  MatX schur{};                   ///< (m × m) D M⁻¹ Dᵀ
+  MatX schur{};                                   ///< (m × m) D M⁻¹ Dᵀ
   Eigen::LLT<MatX> llt{};
   std::vector<ForceOutput> forces{};  ///< (n_elements)
-  bool freeze_motion{false};      ///< drivers held at g(t) with ġ = g̈ = 0 (statics).
+  bool freeze_motion{false};          ///< drivers held at g(t) with ġ = g̈ = 0 (statics).
 };
 
 /// The compiled multibody model.
@@ -276,27 +276,23 @@ void CalcConstraints(const Model& model, const State& state, Workspace* ws);
 
 /// Force elements, gravity, external loads and gyroscopic terms into ws->h and ws->forces
 /// (needs CalcKinematics). `loads` may be null.
-void CalcAppliedForces(const Model& model, const State& state, const ExternalLoads* loads,
-                       Workspace* ws);
+void CalcAppliedForces(const Model& model, const State& state, const ExternalLoads* loads, Workspace* ws);
 
 /// Everything: kinematics, constraints, forces, multipliers and accelerations ws->vdot.
 /// @throws NumericalError if D M⁻¹ Dᵀ is not positive definite (singular configuration).
-void CalcAccelerations(const Model& model, const State& state, const ExternalLoads* loads,
-                       Workspace* ws);
+void CalcAccelerations(const Model& model, const State& state, const ExternalLoads* loads, Workspace* ws);
 
 /// dq/dt from v: ṗ = ½ Lᵀ ω' (7 n).
 void CalcPositionDerivative(const Model& model, const State& state, Eigen::Ref<VecX> qdot);
 
 /// Joint reactions from ws->lambda (after CalcAccelerations); `out` has n_joints entries.
-void CalcJointReactions(const Model& model, const State& state, const Workspace& ws,
-                        std::vector<JointReaction>* out);
+void CalcJointReactions(const Model& model, const State& state, const Workspace& ws, std::vector<JointReaction>* out);
 
 /// Energies (after CalcAppliedForces for the elastic part).
 Energy CalcEnergy(const Model& model, const State& state, const Workspace& ws);
 
 /// Power of the external loads (W).
-double CalcExternalPower(const Model& model, const State& state, const ExternalLoads& loads,
-                         const Workspace& ws);
+double CalcExternalPower(const Model& model, const State& state, const ExternalLoads& loads, const Workspace& ws);
 
 /// The dense Jacobian D (m × 6n) (after CalcConstraints).
 MatX DenseJacobian(const Model& model, const Workspace& ws);
@@ -314,8 +310,7 @@ bool CheckConstraintRank(const Model& model, const State& state, Diagnostics* di
 /// Φ(q) = 0 to `tolerance` (m), then Φ̇ = 0.
 /// @throws NumericalError naming the worst joint if Φ = 0 cannot be reached (conflicting
 /// constraints or an assembly far from consistent).
-void AssembleConfiguration(const Model& model, State* state, double tolerance = 1e-12,
-                           int max_iterations = 50);
+void AssembleConfiguration(const Model& model, State* state, double tolerance = 1e-12, int max_iterations = 50);
 
 /// Moves positions q (7 n) by increments dx (6 n, the layout of v: δp_W in m, then θ' in rad
 /// in the body frame): p_WB += δp_W, and the Euler parameters are rotated by θ' (exactly,
@@ -323,7 +318,7 @@ void AssembleConfiguration(const Model& model, State* state, double tolerance = 
 void AddPositionIncrement(const Model& model, const Eigen::Ref<const VecX>& dx, VecX* q);
 
 /// p_WF and R_WF of a frame on a body (or on the ground).
-void FrameInWorld(const Model& model, const State& state, const Workspace& ws, BodyIndex b,
-                  const BodyFrame& frame, Vec3* p_WF, Mat3* R_WF);
+void FrameInWorld(const Model& model, const State& state, const Workspace& ws, BodyIndex b, const BodyFrame& frame,
+                  Vec3* p_WF, Mat3* R_WF);
 
 }  // namespace ferro::multibody

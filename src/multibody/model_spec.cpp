@@ -105,9 +105,7 @@ class Compiler {
   /* R_PF of an orientation, checked (orthonormal, unit). Reports and returns false if not. */
   bool Rotation(const ModelFileSpec& file, const std::string& path, const OrientationSpec& o, Mat3* R) {
     switch (o.form) {
-      case OrientationSpec::Form::kIdentity:
-        *R = Mat3::Identity();
-        return true;
+      case OrientationSpec::Form::kIdentity: *R = Mat3::Identity(); return true;
       case OrientationSpec::Form::kRollPitchYaw:
         *R = RotationFromRollPitchYaw(o.roll_pitch_yaw[0], o.roll_pitch_yaw[1], o.roll_pitch_yaw[2]);
         return true;
@@ -215,10 +213,11 @@ class Compiler {
       if (name == s.subsystem) sub = &spec;
     }
     if (sub == nullptr) {
-      Error(file, Child(path, "subsystem"),
-            fmt::format("subsystem '{}' is not defined; expected one of {}{}", s.subsystem,
-                        names.empty() ? std::string("the names under 'subsystems:' (there are none)") : JoinBraced(names),
-                        DidYouMean(s.subsystem, names)));
+      Error(
+          file, Child(path, "subsystem"),
+          fmt::format("subsystem '{}' is not defined; expected one of {}{}", s.subsystem,
+                      names.empty() ? std::string("the names under 'subsystems:' (there are none)") : JoinBraced(names),
+                      DidYouMean(s.subsystem, names)));
       skip();
       return;
     }
@@ -230,7 +229,8 @@ class Compiler {
     if (static_cast<int>(stack->size()) > kMaxSubsystemDepth ||
         std::find(stack->begin(), stack->end(), sub->file_index) != stack->end()) {
       Error(file, Child(path, "subsystem"),
-            fmt::format("subsystem '{}' ({}) includes itself (directly or through other subsystems)", s.subsystem, sub_file));
+            fmt::format("subsystem '{}' ({}) includes itself (directly or through other subsystems)", s.subsystem,
+                        sub_file));
       skip();
       return;
     }
@@ -259,7 +259,8 @@ class Compiler {
       if (!has_i || !has_j) return;
       if (std::abs(ai.dot(aj)) > kOrthonormalTolerance) {
         Error(file, Child(path, "axis_j"),
-              fmt::format("expected the arms of the cross to be perpendicular, got axis_i · axis_j = {:.6g}", ai.dot(aj)));
+              fmt::format("expected the arms of the cross to be perpendicular, got axis_i · axis_j = {:.6g}",
+                          ai.dot(aj)));
         return;
       }
       R.col(0) = ai;
@@ -387,7 +388,8 @@ bool Resolve(const BodyRef& ref, const std::map<std::string, int>& index, const 
   if (it == index.end()) {
     std::string hint = DidYouMean(ref.name, names);
     if (hint.empty())
-      hint = "; hint: define it under 'bodies:' (or use 'ground'); bodies of a subsystem instance are named instance.body";
+      hint =
+          "; hint: define it under 'bodies:' (or use 'ground'); bodies of a subsystem instance are named instance.body";
     diagnostics->Error(ref.where, ref.path, fmt::format("body '{}' is not defined{}", ref.name, hint));
     return false;
   }
@@ -465,7 +467,8 @@ std::optional<Model> Model::Build(const ModelSpec& spec, Diagnostics* diagnostic
   Model model;
   for (const BodyDraft& d : c.bodies) model.bodies.push_back(d.body);
   for (JointDraft& d : c.joints)
-    if (Attach(d, "joint", c.bodies, index, names, c.unexpanded, diagnostics, &d.joint)) model.joints.push_back(d.joint);
+    if (Attach(d, "joint", c.bodies, index, names, c.unexpanded, diagnostics, &d.joint))
+      model.joints.push_back(d.joint);
   for (ElementDraft& d : c.elements) {
     if (!Attach(d, "force element", c.bodies, index, names, c.unexpanded, diagnostics, &d.element)) continue;
     if ((d.element.type == ForceType::kSpringDamper || d.element.type == ForceType::kSeriesSpring) &&
@@ -503,7 +506,9 @@ std::optional<Model> Model::Build(const ModelSpec& spec, Diagnostics* diagnostic
 ModelSpec ResolvedSpec(const Model& model, const State& state, const SimulationSpec& simulation) {
   Workspace ws = model.MakeWorkspace();
   CalcKinematics(model, state, &ws);
-  auto name_of = [&](BodyIndex b) { return b.is_ground() ? std::string(kGroundName) : model.bodies[static_cast<std::size_t>(b.value)].name; };
+  auto name_of = [&](BodyIndex b) {
+    return b.is_ground() ? std::string(kGroundName) : model.bodies[static_cast<std::size_t>(b.value)].name;
+  };
   auto copy_ends = [&name_of](const auto& item, auto* s) {
     s->name = item.name;
     s->type = item.type;

@@ -103,15 +103,15 @@ struct ForceElementSpec {
   /// not given. A bump stop's deflection is counted beyond its clearance.
   std::vector<std::array<double, 2>> force_table{};
   std::vector<std::array<double, 2>> damping_table{};  ///< rows [velocity m/s, force N] (spring_damper).
-  std::vector<double> stiffnesses{};  ///< series_spring: k_i in N/m, > 0, at least one.
-  Vec3 at{Vec3::Zero()};              ///< bushing, bump_stop: p_SF in m, in S.
-  OrientationSpec orientation{};      ///< bushing: its axes R_SF.
-  Vec6 bushing_stiffness{Vec6::Zero()};  ///< [kx ky kz (N/m), krx kry krz (N m/rad)], ≥ 0.
-  Vec6 bushing_damping{Vec6::Zero()};    ///< [cx cy cz (N s/m), crx cry crz (N m s/rad)], ≥ 0.
-  Vec3 preload{Vec3::Zero()};            ///< bushing: f0 on body_j at zero deflection, in F (N).
-  Vec3 axis{Vec3::UnitZ()};              ///< bump_stop: the direction of travel in S (fixed in body_i).
-  double clearance{0.0};                 ///< bump_stop: m, ≥ 0.
-  int side{0};                           ///< bump_stop: 0 both, +1 only g > 0, −1 only g < 0.
+  std::vector<double> stiffnesses{};                   ///< series_spring: k_i in N/m, > 0, at least one.
+  Vec3 at{Vec3::Zero()};                               ///< bushing, bump_stop: p_SF in m, in S.
+  OrientationSpec orientation{};                       ///< bushing: its axes R_SF.
+  Vec6 bushing_stiffness{Vec6::Zero()};                ///< [kx ky kz (N/m), krx kry krz (N m/rad)], ≥ 0.
+  Vec6 bushing_damping{Vec6::Zero()};                  ///< [cx cy cz (N s/m), crx cry crz (N m s/rad)], ≥ 0.
+  Vec3 preload{Vec3::Zero()};                          ///< bushing: f0 on body_j at zero deflection, in F (N).
+  Vec3 axis{Vec3::UnitZ()};                            ///< bump_stop: the direction of travel in S (fixed in body_i).
+  double clearance{0.0};                               ///< bump_stop: m, ≥ 0.
+  int side{0};                                         ///< bump_stop: 0 both, +1 only g > 0, −1 only g < 0.
 };
 
 /// A subsystem file named in `subsystems:`.
@@ -123,8 +123,8 @@ struct SubsystemSpec {
 /// A placed copy of a subsystem: its bodies, joints and elements are named "name.local_name".
 struct InstanceSpec {
   std::string name{};
-  std::string subsystem{};       ///< a name under `subsystems:` of the same file.
-  Vec3 position{Vec3::Zero()};   ///< p_PS in m: the subsystem's frame S in the frame P of this file.
+  std::string subsystem{};        ///< a name under `subsystems:` of the same file.
+  Vec3 position{Vec3::Zero()};    ///< p_PS in m: the subsystem's frame S in the frame P of this file.
   OrientationSpec orientation{};  ///< R_PS.
 };
 
@@ -153,7 +153,7 @@ struct SimulationSpec {
 /// A whole model: the assembly file, the subsystem files it uses, gravity and the settings.
 struct ModelSpec {
   std::vector<ModelFileSpec> files{ModelFileSpec{}};  ///< [0] the assembly file.
-  Vec3 gravity_W{0.0, 0.0, -9.81};  ///< m/s², in W.
+  Vec3 gravity_W{0.0, 0.0, -9.81};                    ///< m/s², in W.
   SimulationSpec simulation{};
 };
 

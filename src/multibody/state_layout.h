@@ -62,38 +62,44 @@ inline int VelocityStart(BodyIndex b) {
 namespace internal {
 /* A named Eigen vector (lvalue reference, const or not): the views below point into it. */
 template <typename V>
-concept NamedEigenVector =
-    std::is_lvalue_reference_v<V> && bool(std::remove_reference_t<V>::IsVectorAtCompileTime);
+concept NamedEigenVector = std::is_lvalue_reference_v<V> && bool(std::remove_reference_t<V>::IsVectorAtCompileTime);
 }  // namespace internal
 
 /// p_WB of body b in q (3, m, in W).
-template <typename V> requires internal::NamedEigenVector<V&&>
+template <typename V>
+requires internal::NamedEigenVector<V&&>
 auto Position(V&& q, BodyIndex b) { return q.template segment<3>(PositionStart(b)); }
 
 /// The Euler parameters [e0, e1, e2, e3] of R_WB of body b in q (4; math/rotation.h).
-template <typename V> requires internal::NamedEigenVector<V&&>
+template <typename V>
+requires internal::NamedEigenVector<V&&>
 auto EulerParameters(V&& q, BodyIndex b) { return q.template segment<4>(PositionStart(b) + 3); }
 
 /// The linear part of body b in a vector laid out like v (3): v_WB (m/s, in W) in v, its
 /// derivative in v̇, the force f_W (N) in h, δp_W (m) in a position increment.
-template <typename V> requires internal::NamedEigenVector<V&&>
+template <typename V>
+requires internal::NamedEigenVector<V&&>
 auto Linear(V&& x, BodyIndex b) { return x.template segment<3>(VelocityStart(b)); }
 
 /// The angular part of body b in a vector laid out like v (3, body frame): w_WB_B (rad/s) in v,
 /// its derivative in v̇, the moment n' (N m) in h, θ' (rad) in a position increment.
-template <typename V> requires internal::NamedEigenVector<V&&>
+template <typename V>
+requires internal::NamedEigenVector<V&&>
 auto Angular(V&& x, BodyIndex b) { return x.template segment<3>(VelocityStart(b) + 3); }
 
 /// Both parts of body b in a vector laid out like v (6): [linear; angular].
-template <typename V> requires internal::NamedEigenVector<V&&>
+template <typename V>
+requires internal::NamedEigenVector<V&&>
 auto Spatial(V&& x, BodyIndex b) { return x.template segment<6>(VelocityStart(b)); }
 
 /// v_WB of body b in v (3, m/s, in W): Linear(v, b), named for reading.
-template <typename V> requires internal::NamedEigenVector<V&&>
+template <typename V>
+requires internal::NamedEigenVector<V&&>
 auto Velocity(V&& v, BodyIndex b) { return Linear(v, b); }
 
 /// w_WB_B of body b in v (3, rad/s, in the body frame B): Angular(v, b), named for reading.
-template <typename V> requires internal::NamedEigenVector<V&&>
+template <typename V>
+requires internal::NamedEigenVector<V&&>
 auto AngularVelocity(V&& v, BodyIndex b) { return Angular(v, b); }
 
 }  // namespace ferro::multibody

@@ -125,15 +125,15 @@ json WriteRunAssessment(const std::string& dir, const AssessmentNames& names, co
     json y_q = Statistics(wr.forces.y_over_q_2m);
     y_q["limit"] = wr.forces.y_over_q_limit ? json(*wr.forces.y_over_q_limit) : json(nullptr);
     y_q["pass"] = wr.forces.y_over_q_pass;
-    wheels[names.wheels[w]] = {{"static_load_Q0_N", input.static_wheel_loads[w]},
-                               {"Y_over_Q_2m", y_q},
-                               {"Y_qst_N", Checked(wr.forces.y_qst_n, wr.limits.y_qst_n, wr.y_qst_pass)},
-                               {"Q_qst_N", Checked(wr.forces.q_qst_n, wr.limits.q_qst_n, wr.q_qst_pass)},
-                               {"Q_max_N", Checked(wr.forces.q_max_n, wr.limits.q_max_n, wr.q_max_pass)},
-                               {"unloading_dQ_over_Q", Checked(wr.max_unloading, options.unloading_limit,
-                                                               wr.unloading_pass)},
-                               {"Q_rate_rms_Q0_per_s", wr.q_rate_rms / input.static_wheel_loads[w]},
-                               {"contact_chatter", wr.chatter}};
+    wheels[names.wheels[w]] = {
+        {"static_load_Q0_N", input.static_wheel_loads[w]},
+        {"Y_over_Q_2m", y_q},
+        {"Y_qst_N", Checked(wr.forces.y_qst_n, wr.limits.y_qst_n, wr.y_qst_pass)},
+        {"Q_qst_N", Checked(wr.forces.q_qst_n, wr.limits.q_qst_n, wr.q_qst_pass)},
+        {"Q_max_N", Checked(wr.forces.q_max_n, wr.limits.q_max_n, wr.q_max_pass)},
+        {"unloading_dQ_over_Q", Checked(wr.max_unloading, options.unloading_limit, wr.unloading_pass)},
+        {"Q_rate_rms_Q0_per_s", wr.q_rate_rms / input.static_wheel_loads[w]},
+        {"contact_chatter", wr.chatter}};
     if (wr.chatter) chattering.push_back(names.wheels[w]);
   }
   en["wheels"] = wheels;
@@ -166,10 +166,11 @@ json WriteRunAssessment(const std::string& dir, const AssessmentNames& names, co
                                      {"bogie_frame_y_plus_rms", Stability(r.bogie_stability[k], "m_s2")}};
   en["stability"] = {
       {"axles", stability},
-      {"what", "sliding r.m.s. over 100 m every 10 m of the signal band-passed f0 +/- 2 Hz, f0 in 3-15 Hz the band "
-               "with the largest value; sum_Y_rms against (sum Y)_2m limit / 2 (normal method), the bogie frame's "
-               "lateral acceleration over the axle against (12 - m+/5)/2 m/s^2 (simplified method); at_distance_m: "
-               "the window centre, distance travelled since t = 0 (docs/assessment.md section 5.4)"}};
+      {"what",
+       "sliding r.m.s. over 100 m every 10 m of the signal band-passed f0 +/- 2 Hz, f0 in 3-15 Hz the band "
+       "with the largest value; sum_Y_rms against (sum Y)_2m limit / 2 (normal method), the bogie frame's "
+       "lateral acceleration over the axle against (12 - m+/5)/2 m/s^2 (simplified method); at_distance_m: "
+       "the window centre, distance travelled since t = 0 (docs/assessment.md section 5.4)"}};
   en["limits"] = {
       {"Y_over_Q_2m", "0.8 for R >= 250 m (none below: small-radius criterion not implemented)"},
       {"sum_Y_2m_N", fmt::format("{} (10e3 + P/3), P the static axle load in N", options.track_shift_alpha)},
@@ -186,17 +187,20 @@ json WriteRunAssessment(const std::string& dir, const AssessmentNames& names, co
       {"stability_y_plus_rms_m_s2", "(12 - m+/5) / 2, m+ the bogie mass in t UNVERIFIED"}};
   en["all_pass"] = r.evaluated ? json(r.all_pass) : json(nullptr);
   // Contact chatter (docs/assessment.md §7.2): the wheels, and a note that says what it means.
-  en["contact_chatter"] = {{"wheels", chattering},
-                           {"threshold_Q0_per_s", cosim::kChatterRate},
-                           {"what", "the largest r.m.s., over the section's 0.5 s windows, of the unfiltered wheel load's rate of "
-                                    "change, in Q0/s (docs/assessment.md section 7.2)"}};
+  en["contact_chatter"] = {
+      {"wheels", chattering},
+      {"threshold_Q0_per_s", cosim::kChatterRate},
+      {"what",
+       "the largest r.m.s., over the section's 0.5 s windows, of the unfiltered wheel load's rate of "
+       "change, in Q0/s (docs/assessment.md section 7.2)"}};
   std::vector<std::string> notes = r.notes;
   if (!chattering.empty()) {
     std::string list;
     for (const std::string& name : chattering) list += (list.empty() ? "" : ", ") + name;
     notes.push_back(fmt::format(
         "the contact of {} chatters: its unfiltered wheel load changes faster than {} Q0/s r.m.s. over 0.5 s (a "
-        "sustained oscillation of amplitude Q0 at 56 Hz); the unfiltered maxima of Q, Y/Q and sum Y are not physical there, "
+        "sustained oscillation of amplitude Q0 at 56 Hz); the unfiltered maxima of Q, Y/Q and sum Y are not physical "
+        "there, "
         "the 20 Hz and 2 m values much less affected (docs/validation.md, Realistic track)",
         list, cosim::kChatterRate));
   }
@@ -261,20 +265,20 @@ json WriteRunAssessment(const std::string& dir, const AssessmentNames& names, co
     curving["radius_m"] = c.radius_m;
     curving["cant_angle_rad"] = c.cant_angle_rad;
     curving["arc_s_m"] = {c.arc_s_begin_m, c.arc_s_end_m};
-    curving["section"] = {{"t_start_s", c.t_start_s}, {"t_end_s", c.t_end_s}, {"length_m", c.length_m},
-                          {"speed_m_s", c.speed_m_s}};
+    curving["section"] = {
+        {"t_start_s", c.t_start_s}, {"t_end_s", c.t_end_s}, {"length_m", c.length_m}, {"speed_m_s", c.speed_m_s}};
     json curving_wheelsets = json::object();
     for (size_t k = 0; k < c.lateral_m.size(); ++k)
       curving_wheelsets[names.wheelsets[k]] = {{"lateral_shift_m", c.lateral_m[k]},
-                                       {"angle_of_attack_rad", c.yaw_rad[k]},
-                                       {"sum_Y_qst_N", c.sum_y_qst_n[k]}};
+                                               {"angle_of_attack_rad", c.yaw_rad[k]},
+                                               {"sum_Y_qst_N", c.sum_y_qst_n[k]}};
     curving["wheelsets"] = curving_wheelsets;
     json curving_wheels = json::object();
     for (size_t w = 0; w < c.y_qst_n.size(); ++w)
       curving_wheels[names.wheels[w]] = {{"Y_qst_N", c.y_qst_n[w]},
-                                 {"Q_qst_N", c.q_qst_n[w]},
-                                 {"contact_angle_rad", c.contact_angle_rad[w]},
-                                 {"flange_contact_share", c.flange_share[w]}};
+                                         {"Q_qst_N", c.q_qst_n[w]},
+                                         {"contact_angle_rad", c.contact_angle_rad[w]},
+                                         {"flange_contact_share", c.flange_share[w]}};
     curving["wheels"] = curving_wheels;
     curving["balance"] = {{"sum_Y_qst_N", c.sum_y_n},
                           {"expected_sum_Y_N", c.balance_sum_y_n},

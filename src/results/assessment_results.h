@@ -30,7 +30,8 @@ struct AssessmentNames {
 /// Returns the summary sections {"en14363": …, "en12299": …}.
 /// @throws ferro::Error if a file cannot be written.
 nlohmann::json WriteRunAssessment(const std::string& dir, const AssessmentNames& names,
-                                  const cosim::RunHistory& history, const std::array<Vec3, cosim::kFloorPoints>& floor_points,
+                                  const cosim::RunHistory& history,
+                                  const std::array<Vec3, cosim::kFloorPoints>& floor_points,
                                   const cosim::RunAssessmentInput& input, const cosim::RunAssessmentOptions& options,
                                   const cosim::RunAssessment& assessment);
 

@@ -52,8 +52,14 @@ void WriteDeltaR(const io::ContactCaseSpec& spec, const contact::WheelsetTrackGe
       contact::SolveRigidContact(g, y, 0.0, &ws, &c, contact::RigidSeat::kLevelWheels);  // EN 15302's Δr
       const auto& l = c[0].points[0];
       const auto& r = c[1].points[0];
-      rows[idx] = {y, l.rolling_radius - r.rolling_radius, l.rolling_radius, r.rolling_radius,
-                   l.y_wheel, r.y_wheel, l.y_rail, r.y_rail};
+      rows[idx] = {y,
+                   l.rolling_radius - r.rolling_radius,
+                   l.rolling_radius,
+                   r.rolling_radius,
+                   l.y_wheel,
+                   r.y_wheel,
+                   l.y_rail,
+                   r.y_rail};
     }
   }
   ys->clear();
@@ -80,7 +86,8 @@ ContactRunSummary RunContactSweep(const io::ContactCaseSpec& spec, const contact
        "rolling_radius_mm,penetration_mm,a_mm,b_mm,N,Fx,Fy,Mz,xi_x,xi_y,phi_per_m,fx_T,fy_T,fz_T,area_mm2,p_max_MPa,"
        "pressure_centre_mm\n";
   contact::ContactSearchWorkspace ws;
-  std::string table = "  step   y [mm]  yaw [mrad] | left: angle [deg]  r [mm]   N [kN] | right: angle [deg]  r [mm]   N [kN]\n";
+  std::string table =
+      "  step   y [mm]  yaw [mrad] | left: angle [deg]  r [mm]   N [kN] | right: angle [deg]  r [mm]   N [kN]\n";
   for (size_t k = 0; k < ys.size(); ++k) {
     const double yaw = spec.sweep.YawAt(static_cast<int>(k), static_cast<int>(ys.size()));
     std::array<contact::WheelForces, 2> forces;
@@ -101,13 +108,14 @@ ContactRunSummary RunContactSweep(const io::ContactCaseSpec& spec, const contact
         const auto& pt = cf.point;
         const Vec3 p = 0.5 * (pt.p_TCw + pt.p_TCr);
         f << fmt::format(
-            "{},{:.4f},{:.4f},{:.6f},{:.6f},{},{},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.5f},{:.6f},{:.4f},{:.4f},{:.3f},"
+            "{},{:.4f},{:.4f},{:.6f},{:.6f},{},{},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.5f},{:.6f},{:.4f},{:.4f}"
+            ",{:.3f},"
             "{:.3f},{:.3f},{:.5f},{:.6e},{:.6e},{:.6e},{:.3f},{:.3f},{:.3f},{:.4f},{:.3f},{:.4f}\n",
             k, ys[k] * 1e3, yaw * 1e3, pose.z * 1e3, pose.roll * 1e3, i == 0 ? "left" : "right", c, pt.y_wheel * 1e3,
-            pt.y_rail * 1e3, p.x() * 1e3, p.y() * 1e3, p.z() * 1e3, pt.contact_angle * kRadToDeg, pt.rolling_radius * 1e3,
-            cf.penetration * 1e3, cf.a * 1e3, cf.b * 1e3, cf.normal_force, cf.creep.fx, cf.creep.fy, cf.creep.mz,
-            cf.xi_x, cf.xi_y, cf.phi, cf.f_T.x(), cf.f_T.y(), cf.f_T.z(), cf.area * 1e6, cf.max_pressure * 1e-6,
-            cf.pressure_centre * 1e3);
+            pt.y_rail * 1e3, p.x() * 1e3, p.y() * 1e3, p.z() * 1e3, pt.contact_angle * kRadToDeg,
+            pt.rolling_radius * 1e3, cf.penetration * 1e3, cf.a * 1e3, cf.b * 1e3, cf.normal_force, cf.creep.fx,
+            cf.creep.fy, cf.creep.mz, cf.xi_x, cf.xi_y, cf.phi, cf.f_T.x(), cf.f_T.y(), cf.f_T.z(), cf.area * 1e6,
+            cf.max_pressure * 1e-6, cf.pressure_centre * 1e3);
         ++summary.contacts;
       }
       const auto& main = wf.contacts[0];
@@ -146,7 +154,9 @@ ContactRunSummary RunContactSweep(const io::ContactCaseSpec& spec, const contact
   const double range = std::max(std::abs(spec.sweep.lateral_from), std::abs(spec.sweep.lateral_to));
   WriteDeltaR(spec, g, range, 0.1e-3, out_dir, &ys_dr, &dr);
   summary.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
-  summary.text = table + "  (* two-point contact on that wheel; angle, r and N of the contact with the deepest penetration first)\n";
+  summary.text =
+      table +
+      "  (* two-point contact on that wheel; angle, r and N of the contact with the deepest penetration first)\n";
   return summary;
 }
 
@@ -158,7 +168,8 @@ ContactRunSummary RunConicity(const io::ContactCaseSpec& spec, const contact::Wh
   std::vector<double> ys, dr;
   WriteDeltaR(spec, g, spec.conicity.lateral_range, spec.conicity.lateral_step, out_dir, &ys, &dr);
   std::vector<double> amps;
-  for (double a = spec.conicity.amplitude_from; a <= spec.conicity.amplitude_to + 1e-12; a += spec.conicity.amplitude_step)
+  for (double a = spec.conicity.amplitude_from; a <= spec.conicity.amplitude_to + 1e-12;
+       a += spec.conicity.amplitude_step)
     amps.push_back(a);
   using contact::ConicityMethod;
   std::vector<double> centres, centres_harmonic, centres_regression;

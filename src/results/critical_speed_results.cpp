@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 
 #include "common/error.h"
+#include "results/json_file.h"
 
 namespace ferro::results {
 
@@ -34,16 +35,14 @@ std::string CriticalSpeedNote(const cosim::CriticalSpeedSearch& search) {
       return fmt::format("hunting already at the lowest speed searched ({:.1f} km/h)", 3.6 * search.lowest_unstable);
     case cosim::CriticalSpeedOutcome::kStableToTo:
       return fmt::format("stable up to the highest speed searched ({:.1f} km/h)", 3.6 * search.highest_stable);
-    case cosim::CriticalSpeedOutcome::kFound:
-      break;
+    case cosim::CriticalSpeedOutcome::kFound: break;
   }
   return "";
 }
 
 void WriteCriticalSpeedJson(const std::string& path,
                             const std::vector<std::pair<std::string, cosim::CriticalSpeedSearch>>& searches,
-                            const cosim::CriticalSpeedSpec& spec,
-                            const std::string& failure) {
+                            const cosim::CriticalSpeedSpec& spec, const std::string& failure) {
   nlohmann::json result;
   for (const auto& [label, s] : searches) {
     nlohmann::json r;
@@ -57,16 +56,15 @@ void WriteCriticalSpeedJson(const std::string& path,
     r["runs"] = static_cast<int>(s.runs.size());
     result[label] = r;
   }
-  result["method"] = fmt::format("bisection over runs of up to {} s (shorter at high speed so that the run stays on the "
-                                 "track) from a {} mm lateral offset; unstable when a wheelset's oscillation neither "
-                                 "decays (cosim/hunting_analysis.h) nor falls below a tenth of the offset",
-                                 spec.duration, 1e3 * spec.lateral_offset);
+  result["method"] = fmt::format(
+      "bisection over runs of up to {} s (shorter at high speed so that the run stays on the "
+      "track) from a {} mm lateral offset; unstable when a wheelset's oscillation neither "
+      "decays (cosim/hunting_analysis.h) nor falls below a tenth of the offset",
+      spec.duration, 1e3 * spec.lateral_offset);
   // A study stopped before its end (an interrupt) holds only the track models it finished.
   result["completed"] = failure.empty();
   if (!failure.empty()) result["failure"] = failure;
-  std::ofstream out(path);
-  FERRO_THROW_UNLESS(out.good(), fmt::format("cannot write '{}'", path));
-  out << result.dump(2) << "\n";
+  WriteJsonFile(path, result);
 }
 
 }  // namespace ferro::results

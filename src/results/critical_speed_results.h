@@ -42,7 +42,6 @@ std::string CriticalSpeedNote(const cosim::CriticalSpeedSearch& search);
 /// @throws ferro::Error if the file cannot be written.
 void WriteCriticalSpeedJson(const std::string& path,
                             const std::vector<std::pair<std::string, cosim::CriticalSpeedSearch>>& searches,
-                            const cosim::CriticalSpeedSpec& spec,
-                            const std::string& failure = "");
+                            const cosim::CriticalSpeedSpec& spec, const std::string& failure = "");
 
 }  // namespace ferro::results

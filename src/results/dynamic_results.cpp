@@ -94,8 +94,8 @@ void WriteModesCsv(const track::TrackModel& model, const track::ModalResult& mod
   out << "mode,frequency_hz,label,rail_vertical,rail_lateral,sleeper_vertical\n";
   for (int i = 0; i < modes.frequencies_hz.size(); ++i) {
     const track::ModeCharacter c = track::ClassifyMode(model, modes.shapes.col(i));
-    out << fmt::format("{},{:.6g},{},{:.4f},{:.4f},{:.4f}\n", i + 1, modes.frequencies_hz[i], c.label,
-                       c.rail_vertical, c.rail_lateral, c.sleeper_vertical);
+    out << fmt::format("{},{:.6g},{},{:.4f},{:.4f},{:.4f}\n", i + 1, modes.frequencies_hz[i], c.label, c.rail_vertical,
+                       c.rail_lateral, c.sleeper_vertical);
   }
 }
 

@@ -41,8 +41,7 @@ std::string JsonString(const std::string& s) {
 
 }  // namespace
 
-MbsResultWriter::MbsResultWriter(const mb::Model& model, const std::string& out_dir, int vtk_every,
-                                 ResultFileMode mode)
+MbsResultWriter::MbsResultWriter(const mb::Model& model, const std::string& out_dir, int vtk_every, ResultFileMode mode)
     : model_(model), dir_(out_dir), vtk_every_(vtk_every) {
   fs::create_directories(dir_);  // the writer owns its folder (e.g. a run's vehicle/)
   bodies_ = OpenResultFile((fs::path(dir_) / "bodies.csv").string(), mode);
@@ -53,8 +52,8 @@ MbsResultWriter::MbsResultWriter(const mb::Model& model, const std::string& out_
   if (mode == ResultFileMode::kAppend) return;  // the headers are there
   std::fputs("t", bodies_);
   for (const auto& b : model.bodies)
-    for (const char* c : {"x", "y", "z", "roll", "pitch", "yaw", "vx", "vy", "vz", "wx", "wy", "wz", "ax", "ay",
-                          "az", "alphax", "alphay", "alphaz"})
+    for (const char* c : {"x", "y", "z", "roll", "pitch", "yaw", "vx", "vy", "vz", "wx", "wy", "wz", "ax", "ay", "az",
+                          "alphax", "alphay", "alphaz"})
       std::fprintf(bodies_, ",%s.%s", b.name.c_str(), c);
   std::fputs("\n", bodies_);
   std::fputs("t", forces_);
@@ -134,7 +133,8 @@ void MbsResultWriter::Write(const mb::OutputSample& s, bool vtk_frame) {
     const Vec3 p = mb::Position(st.q, b), v = mb::Velocity(st.v, b), a = mb::Linear(ws.vdot, b);
     line += fmt::format(",{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g}", p[0], p[1], p[2], rpy[0], rpy[1], rpy[2]);
     line += fmt::format(",{:.8g},{:.8g},{:.8g},{:.8g},{:.8g},{:.8g}", v[0], v[1], v[2], w_W[0], w_W[1], w_W[2]);
-    line += fmt::format(",{:.8g},{:.8g},{:.8g},{:.8g},{:.8g},{:.8g}", a[0], a[1], a[2], alpha_W[0], alpha_W[1], alpha_W[2]);
+    line +=
+        fmt::format(",{:.8g},{:.8g},{:.8g},{:.8g},{:.8g},{:.8g}", a[0], a[1], a[2], alpha_W[0], alpha_W[1], alpha_W[2]);
   }
   std::fprintf(bodies_, "%s\n", line.c_str());
   line = fmt::format("{:.9g}", t);
@@ -143,7 +143,8 @@ void MbsResultWriter::Write(const mb::OutputSample& s, bool vtk_frame) {
   std::fprintf(forces_, "%s\n", line.c_str());
   line = fmt::format("{:.9g}", t);
   for (const auto& r : *s.reactions)
-    line += fmt::format(",{:.8g},{:.8g},{:.8g},{:.8g},{:.8g},{:.8g}", r.f_W[0], r.f_W[1], r.f_W[2], r.t_W[0], r.t_W[1], r.t_W[2]);
+    line += fmt::format(",{:.8g},{:.8g},{:.8g},{:.8g},{:.8g},{:.8g}", r.f_W[0], r.f_W[1], r.f_W[2], r.t_W[0], r.t_W[1],
+                        r.t_W[2]);
   std::fprintf(joints_, "%s\n", line.c_str());
   const double balance = s.energy.total() + s.dissipated - s.external_work;
   const double violation = ws.phi.size() > 0 ? ws.phi.cwiseAbs().maxCoeff() : 0.0;
@@ -179,7 +180,8 @@ void MbsResultWriter::WriteVtk(const mb::OutputSample& s, const std::string& pat
     }
   }
   for (const auto& e : s.workspace->forces)
-    std::fprintf(f, "%.7g %.7g %.7g\n%.7g %.7g %.7g\n", e.p_i_W[0], e.p_i_W[1], e.p_i_W[2], e.p_j_W[0], e.p_j_W[1], e.p_j_W[2]);
+    std::fprintf(f, "%.7g %.7g %.7g\n%.7g %.7g %.7g\n", e.p_i_W[0], e.p_i_W[1], e.p_i_W[2], e.p_j_W[0], e.p_j_W[1],
+                 e.p_j_W[2]);
   /* VTK orders polydata cells as vertices, lines, polygons, strips: lines come first in the
      cell data whatever the order of the sections. */
   if (ne > 0) {

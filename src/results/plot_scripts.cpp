@@ -29,9 +29,10 @@ bool RunPlotScript(const PlotRequest& request) {
   } catch (const std::exception& e) {
     how = e.what();
   }
-  std::cerr << fmt::format("warning: the plots were not made ({}; is python3-matplotlib installed? run "
-                           "scripts/setup.sh); {}\n",
-                           how, request.complete_note);
+  std::cerr << fmt::format(
+      "warning: the plots were not made ({}; is python3-matplotlib installed? run "
+      "scripts/setup.sh); {}\n",
+      how, request.complete_note);
   return false;
 }
 

@@ -34,9 +34,10 @@ void CutResultFile(std::FILE* file, long size, const std::string& path) {
   std::fflush(file);
   const long now = ResultFileSize(file);
   if (now < size)
-    throw Error(fmt::format("cannot continue the result file '{}': it has {} bytes, the checkpoint wrote {}; "
-                            "it is not the file the checkpoint was written with",
-                            path, now, size));
+    throw Error(
+        fmt::format("cannot continue the result file '{}': it has {} bytes, the checkpoint wrote {}; "
+                    "it is not the file the checkpoint was written with",
+                    path, now, size));
   if (::ftruncate(::fileno(file), static_cast<off_t>(size)) != 0)
     throw Error(fmt::format("cannot cut the result file '{}' back to the checkpoint: {}", path, std::strerror(errno)));
   // "a" mode writes at the end, which is now `size`.

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "common/error.h"
+#include "results/json_file.h"
 
 namespace ferro::results {
 
@@ -42,11 +43,6 @@ std::string ReadFile(const fs::path& p) {
   return s.str();
 }
 
-const json& At(const json& j, const char* key) {
-  static const json kNull;
-  return j.is_object() && j.contains(key) ? j[key] : kNull;
-}
-
 /* A number with 4 significant digits, scaled; "—" for null or a non-number. */
 std::string Number(const json& v, double scale = 1.0, const char* format = "{:.4g}") {
   if (!v.is_number()) return "—";
@@ -71,35 +67,41 @@ std::string Header(std::initializer_list<const char*> names) {
 
 std::string RunTable(const std::string& track, const json& s) {
   std::string h = fmt::format("<table id=\"run-{}\">\n", track) + Header({"quantity", "value"});
-  const auto row = [&](const char* name, const std::string& value) { h += "<tr>" + Cell(name) + Cell(value) + "</tr>\n"; };
-  row("completed", At(s, "completed").is_boolean() && At(s, "completed").get<bool>() ? "yes" : "NO");
-  if (At(s, "failure").is_string()) row("failure", At(s, "failure").get<std::string>());
-  row("speed (km/h)", Number(At(s, "speed_kmh")));
-  row("end time (s)", Number(At(s, "t_end")));
-  row("transient omitted, skip_time (s)", Number(At(s, "skip_time")));
-  row("exchange steps", Number(At(s, "exchange_steps"), 1.0, "{:.0f}"));
-  row("track iterations per step", Number(At(s, "track_iterations_per_step"), 1.0, "{:.2f}"));
-  row("wall time (s)", Number(At(s, "wall_seconds"), 1.0, "{:.1f}"));
-  row("real-time factor", Number(At(s, "real_time_factor"), 1.0, "{:.2f}"));
-  row("raw max Y/Q (unfiltered samples)", Number(At(s, "max_Y_over_Q")));
-  row("raw max |ΣY| (kN, unfiltered)", Number(At(s, "max_abs_track_shift_force_N"), 1e-3));
-  row("raw max unloading ΔQ/Q", Number(At(s, "max_wheel_unloading_dQ_over_Q")));
+  const auto row = [&](const char* name, const std::string& value) {
+    h += "<tr>" + Cell(name) + Cell(value) + "</tr>\n";
+  };
+  row("completed",
+      MemberOrNull(s, "completed").is_boolean() && MemberOrNull(s, "completed").get<bool>() ? "yes" : "NO");
+  if (MemberOrNull(s, "failure").is_string()) row("failure", MemberOrNull(s, "failure").get<std::string>());
+  row("speed (km/h)", Number(MemberOrNull(s, "speed_kmh")));
+  row("end time (s)", Number(MemberOrNull(s, "t_end")));
+  row("transient omitted, skip_time (s)", Number(MemberOrNull(s, "skip_time")));
+  row("exchange steps", Number(MemberOrNull(s, "exchange_steps"), 1.0, "{:.0f}"));
+  row("track iterations per step", Number(MemberOrNull(s, "track_iterations_per_step"), 1.0, "{:.2f}"));
+  row("wall time (s)", Number(MemberOrNull(s, "wall_seconds"), 1.0, "{:.1f}"));
+  row("real-time factor", Number(MemberOrNull(s, "real_time_factor"), 1.0, "{:.2f}"));
+  row("raw max Y/Q (unfiltered samples)", Number(MemberOrNull(s, "max_Y_over_Q")));
+  row("raw max |ΣY| (kN, unfiltered)", Number(MemberOrNull(s, "max_abs_track_shift_force_N"), 1e-3));
+  row("raw max unloading ΔQ/Q", Number(MemberOrNull(s, "max_wheel_unloading_dQ_over_Q")));
   return h + "</table>\n";
 }
 
 /* Track loading per wheel (summary.json track_loading): deflection, seat and foundation loads, dynamic factor. */
 std::string TrackLoadingTable(const std::string& track, const json& t) {
   if (!t.is_object()) return "<p>Not in this summary (written by an older ferro).</p>\n";
-  std::string h = fmt::format("<table id=\"track-loading-{}\">\n", track) +
-                  Header({"wheel", "rail deflection max (mm)", "rail-seat load max (kN)", "|lateral pad force| max (kN)",
-                          "sleeper foundation max (kN)", "dynamic factor Q<sub>max</sub>/Q0"});
-  for (const auto& [name, w] : At(t, "wheels").items())
-    h += "<tr>" + Cell(name) + Cell(Number(At(w, "max_rail_deflection_m"), 1e3, "{:.3f}")) +
-         Cell(Number(At(w, "max_pad_vertical_N"), 1e-3, "{:.2f}")) + Cell(Number(At(w, "max_abs_pad_lateral_N"), 1e-3, "{:.2f}")) +
-         Cell(Number(At(w, "max_sleeper_foundation_N"), 1e-3, "{:.2f}")) +
-         Cell(Number(At(w, "dynamic_factor_Qmax_over_Q0"), 1.0, "{:.3f}")) + "</tr>\n";
+  std::string h =
+      fmt::format("<table id=\"track-loading-{}\">\n", track) +
+      Header({"wheel", "rail deflection max (mm)", "rail-seat load max (kN)", "|lateral pad force| max (kN)",
+              "sleeper foundation max (kN)", "dynamic factor Q<sub>max</sub>/Q0"});
+  for (const auto& [name, w] : MemberOrNull(t, "wheels").items())
+    h += "<tr>" + Cell(name) + Cell(Number(MemberOrNull(w, "max_rail_deflection_m"), 1e3, "{:.3f}")) +
+         Cell(Number(MemberOrNull(w, "max_pad_vertical_N"), 1e-3, "{:.2f}")) +
+         Cell(Number(MemberOrNull(w, "max_abs_pad_lateral_N"), 1e-3, "{:.2f}")) +
+         Cell(Number(MemberOrNull(w, "max_sleeper_foundation_N"), 1e-3, "{:.2f}")) +
+         Cell(Number(MemberOrNull(w, "dynamic_factor_Qmax_over_Q0"), 1.0, "{:.3f}")) + "</tr>\n";
   h += "</table>\n";
-  if (At(t, "what").is_string()) h += "<p>" + EscapeHtml(At(t, "what").get<std::string>()) + "</p>\n";
+  if (MemberOrNull(t, "what").is_string())
+    h += "<p>" + EscapeHtml(MemberOrNull(t, "what").get<std::string>()) + "</p>\n";
   return h;
 }
 
@@ -107,66 +109,76 @@ std::string HuntingTable(const std::string& track, const json& s) {
   std::string h = fmt::format("<table id=\"hunting-{}\">\n", track) +
                   Header({"wheelset", "verdict", "basis", "σ (1/s)", "f (Hz)", "λ (m)", "amplitude start (mm)",
                           "amplitude end (mm)"});
-  for (const auto& [name, m] : At(s, "wheelsets").items()) {
-    h += "<tr>" + Cell(name) + Cell(At(m, "verdict").is_string() ? At(m, "verdict").get<std::string>() : "—") +
-         Cell(At(m, "verdict_basis").is_string() ? At(m, "verdict_basis").get<std::string>() : "—") +
-         Cell(Number(At(m, "verdict_decay_rate_per_s"), 1.0, "{:+.3f}")) + Cell(Number(At(m, "frequency_hz"), 1.0, "{:.2f}")) +
-         Cell(Number(At(m, "wavelength_m"), 1.0, "{:.1f}")) + Cell(Number(At(m, "amplitude_start_m"), 1e3, "{:.3f}")) +
-         Cell(Number(At(m, "amplitude_end_m"), 1e3, "{:.3f}")) + "</tr>\n";
+  for (const auto& [name, m] : MemberOrNull(s, "wheelsets").items()) {
+    h +=
+        "<tr>" + Cell(name) +
+        Cell(MemberOrNull(m, "verdict").is_string() ? MemberOrNull(m, "verdict").get<std::string>() : "—") +
+        Cell(MemberOrNull(m, "verdict_basis").is_string() ? MemberOrNull(m, "verdict_basis").get<std::string>() : "—") +
+        Cell(Number(MemberOrNull(m, "verdict_decay_rate_per_s"), 1.0, "{:+.3f}")) +
+        Cell(Number(MemberOrNull(m, "frequency_hz"), 1.0, "{:.2f}")) +
+        Cell(Number(MemberOrNull(m, "wavelength_m"), 1.0, "{:.1f}")) +
+        Cell(Number(MemberOrNull(m, "amplitude_start_m"), 1e3, "{:.3f}")) +
+        Cell(Number(MemberOrNull(m, "amplitude_end_m"), 1e3, "{:.3f}")) + "</tr>\n";
   }
   return h + "</table>\n";
 }
 
 /* value, limit, pass of a {value, limit, pass} object, scaled. */
 std::string Checked(const json& c, double scale, int* failures, const char* format = "{:.4g}") {
-  return Cell(Number(At(c, "value"), scale, format)) + Cell(Number(At(c, "limit"), scale, format)) +
-         PassCell(At(c, "pass"), failures);
+  return Cell(Number(MemberOrNull(c, "value"), scale, format)) + Cell(Number(MemberOrNull(c, "limit"), scale, format)) +
+         PassCell(MemberOrNull(c, "pass"), failures);
 }
 
 std::string En14363Tables(const std::string& track, const json& en, int* failures) {
   std::string h;
-  const json& section = At(en, "section");
+  const json& section = MemberOrNull(en, "section");
   h += fmt::format("<p>Section assessed: t = {} … {} s, {} m; smallest curve radius under the vehicle: {}.</p>\n",
-                   Number(At(section, "t_start_s")), Number(At(section, "t_end_s")),
-                   Number(At(section, "length_m"), 1.0, "{:.1f}"),
-                   At(section, "curve_radius_m").is_number() ? Number(At(section, "curve_radius_m"), 1.0, "{:.0f} m")
-                                                             : std::string("straight track"));
+                   Number(MemberOrNull(section, "t_start_s")), Number(MemberOrNull(section, "t_end_s")),
+                   Number(MemberOrNull(section, "length_m"), 1.0, "{:.1f}"),
+                   MemberOrNull(section, "curve_radius_m").is_number()
+                       ? Number(MemberOrNull(section, "curve_radius_m"), 1.0, "{:.0f} m")
+                       : std::string("straight track"));
   h += "<h4>Running safety and track loading, per wheel</h4>\n";
   h += fmt::format("<table id=\"en14363-wheels-{}\">\n", track) +
        Header({"wheel", "(Y/Q)<sub>2m</sub> max", "limit", "", "Y<sub>qst</sub> (kN)", "limit", "",
                "Q<sub>qst</sub> (kN)", "limit", "", "Q<sub>max</sub> P99.85 (kN)", "limit", "", "ΔQ/Q unloading",
                "limit", ""});
-  for (const auto& [name, w] : At(en, "wheels").items()) {
-    const json& yq = At(w, "Y_over_Q_2m");
-    h += "<tr>" + Cell(name) + Cell(Number(At(yq, "max_abs"), 1.0, "{:.3f}")) +
-         Cell(Number(At(yq, "limit"), 1.0, "{:.2f}")) + PassCell(At(yq, "pass"), failures) +
-         Checked(At(w, "Y_qst_N"), 1e-3, failures, "{:.2f}") + Checked(At(w, "Q_qst_N"), 1e-3, failures, "{:.2f}") +
-         Checked(At(w, "Q_max_N"), 1e-3, failures, "{:.2f}") +
-         Checked(At(w, "unloading_dQ_over_Q"), 1.0, failures, "{:.3f}") + "</tr>\n";
+  for (const auto& [name, w] : MemberOrNull(en, "wheels").items()) {
+    const json& yq = MemberOrNull(w, "Y_over_Q_2m");
+    h += "<tr>" + Cell(name) + Cell(Number(MemberOrNull(yq, "max_abs"), 1.0, "{:.3f}")) +
+         Cell(Number(MemberOrNull(yq, "limit"), 1.0, "{:.2f}")) + PassCell(MemberOrNull(yq, "pass"), failures) +
+         Checked(MemberOrNull(w, "Y_qst_N"), 1e-3, failures, "{:.2f}") +
+         Checked(MemberOrNull(w, "Q_qst_N"), 1e-3, failures, "{:.2f}") +
+         Checked(MemberOrNull(w, "Q_max_N"), 1e-3, failures, "{:.2f}") +
+         Checked(MemberOrNull(w, "unloading_dQ_over_Q"), 1.0, failures, "{:.3f}") + "</tr>\n";
   }
   h += "</table>\n<h4>Track shift force, per axle</h4>\n";
   h += fmt::format("<table id=\"en14363-axles-{}\">\n", track) +
        Header({"axle", "P static (kN)", "(ΣY)<sub>2m</sub> max (kN)", "limit 10 kN + P/3 (kN)", ""});
-  for (const auto& [name, a] : At(en, "axles").items()) {
-    const json& sy = At(a, "sum_Y_2m_N");
-    h += "<tr>" + Cell(name) + Cell(Number(At(a, "static_axle_load_P_N"), 1e-3, "{:.2f}")) +
-         Cell(Number(At(sy, "max_abs"), 1e-3, "{:.3f}")) + Cell(Number(At(sy, "limit"), 1e-3, "{:.2f}")) +
-         PassCell(At(sy, "pass"), failures) + "</tr>\n";
+  for (const auto& [name, a] : MemberOrNull(en, "axles").items()) {
+    const json& sy = MemberOrNull(a, "sum_Y_2m_N");
+    h += "<tr>" + Cell(name) + Cell(Number(MemberOrNull(a, "static_axle_load_P_N"), 1e-3, "{:.2f}")) +
+         Cell(Number(MemberOrNull(sy, "max_abs"), 1e-3, "{:.3f}")) +
+         Cell(Number(MemberOrNull(sy, "limit"), 1e-3, "{:.2f}")) + PassCell(MemberOrNull(sy, "pass"), failures) +
+         "</tr>\n";
   }
   h += "</table>\n";
-  if (At(en, "stability").is_object()) {
+  if (MemberOrNull(en, "stability").is_object()) {
     // The instability criterion (docs/assessment.md §5.4).
     h += "<h4>Running stability (instability criterion: f0 ± 2 Hz band-pass, r.m.s. over 100 m every 10 m)</h4>\n";
     h += fmt::format("<table id=\"en14363-stability-{}\">\n", track) +
-         Header({"axle", "(ΣY)<sub>rms</sub> max (kN)", "f0 (Hz)", "limit (kN)", "", "ÿ+<sub>rms</sub> over the axle (m/s²)",
-                 "f0 (Hz)", "limit (m/s²)", ""});
-    for (const auto& [name, a] : At(At(en, "stability"), "axles").items()) {
-      const json& sy = At(a, "sum_Y_rms");
-      const json& yp = At(a, "bogie_frame_y_plus_rms");
-      h += "<tr>" + Cell(name) + Cell(Number(At(sy, "max_rms_N"), 1e-3, "{:.2f}")) + Cell(Number(At(sy, "f0_hz"), 1.0, "{:.2f}")) +
-           Cell(Number(At(sy, "limit_N"), 1e-3, "{:.2f}")) + PassCell(At(sy, "pass"), failures) +
-           Cell(Number(At(yp, "max_rms_m_s2"), 1.0, "{:.3f}")) + Cell(Number(At(yp, "f0_hz"), 1.0, "{:.2f}")) +
-           Cell(Number(At(yp, "limit_m_s2"), 1.0, "{:.3f}")) + PassCell(At(yp, "pass"), failures) + "</tr>\n";
+         Header({"axle", "(ΣY)<sub>rms</sub> max (kN)", "f0 (Hz)", "limit (kN)", "",
+                 "ÿ+<sub>rms</sub> over the axle (m/s²)", "f0 (Hz)", "limit (m/s²)", ""});
+    for (const auto& [name, a] : MemberOrNull(MemberOrNull(en, "stability"), "axles").items()) {
+      const json& sy = MemberOrNull(a, "sum_Y_rms");
+      const json& yp = MemberOrNull(a, "bogie_frame_y_plus_rms");
+      h += "<tr>" + Cell(name) + Cell(Number(MemberOrNull(sy, "max_rms_N"), 1e-3, "{:.2f}")) +
+           Cell(Number(MemberOrNull(sy, "f0_hz"), 1.0, "{:.2f}")) +
+           Cell(Number(MemberOrNull(sy, "limit_N"), 1e-3, "{:.2f}")) + PassCell(MemberOrNull(sy, "pass"), failures) +
+           Cell(Number(MemberOrNull(yp, "max_rms_m_s2"), 1.0, "{:.3f}")) +
+           Cell(Number(MemberOrNull(yp, "f0_hz"), 1.0, "{:.2f}")) +
+           Cell(Number(MemberOrNull(yp, "limit_m_s2"), 1.0, "{:.3f}")) + PassCell(MemberOrNull(yp, "pass"), failures) +
+           "</tr>\n";
     }
     h += "</table>\n";
   }
@@ -174,21 +186,22 @@ std::string En14363Tables(const std::string& track, const json& en, int* failure
   h += fmt::format("<table id=\"en14363-accelerations-{}\">\n", track) +
        Header({"where", "quantity", "max |P0.15|, |P99.85| (m/s²)", "limit", "", "r.m.s. (m/s²)", "limit", ""});
   const auto acc_row = [&](const std::string& where, const char* quantity, const json& a) {
-    h += "<tr>" + Cell(where) + "<td>" + quantity + "</td>" + Cell(Number(At(a, "max_abs_m_s2"), 1.0, "{:.3f}")) +
-         Cell(Number(At(a, "max_limit_m_s2"))) + PassCell(At(a, "max_pass"), failures) +
-         Cell(Number(At(a, "rms_m_s2"), 1.0, "{:.3f}")) + Cell(Number(At(a, "rms_limit_m_s2"))) +
-         PassCell(At(a, "rms_pass"), failures) + "</tr>\n";
+    h += "<tr>" + Cell(where) + "<td>" + quantity + "</td>" +
+         Cell(Number(MemberOrNull(a, "max_abs_m_s2"), 1.0, "{:.3f}")) +
+         Cell(Number(MemberOrNull(a, "max_limit_m_s2"))) + PassCell(MemberOrNull(a, "max_pass"), failures) +
+         Cell(Number(MemberOrNull(a, "rms_m_s2"), 1.0, "{:.3f}")) + Cell(Number(MemberOrNull(a, "rms_limit_m_s2"))) +
+         PassCell(MemberOrNull(a, "rms_pass"), failures) + "</tr>\n";
   };
-  for (const auto& [where, c] : At(en, "carbody").items()) {
-    acc_row("car body over the " + where + " bogie", "ÿ* lateral", At(c, "lateral_y_star"));
-    acc_row("car body over the " + where + " bogie", "z̈* vertical", At(c, "vertical_z_star"));
+  for (const auto& [where, c] : MemberOrNull(en, "carbody").items()) {
+    acc_row("car body over the " + where + " bogie", "ÿ* lateral", MemberOrNull(c, "lateral_y_star"));
+    acc_row("car body over the " + where + " bogie", "z̈* vertical", MemberOrNull(c, "vertical_z_star"));
   }
-  for (const auto& [name, b] : At(en, "bogie_frames").items()) {
-    acc_row("bogie frame " + name, "ÿ+ lateral", At(b, "lateral_y_plus"));
-    acc_row("bogie frame " + name, "z̈+ vertical", At(b, "vertical_z_plus"));
+  for (const auto& [name, b] : MemberOrNull(en, "bogie_frames").items()) {
+    acc_row("bogie frame " + name, "ÿ+ lateral", MemberOrNull(b, "lateral_y_plus"));
+    acc_row("bogie frame " + name, "z̈+ vertical", MemberOrNull(b, "vertical_z_plus"));
   }
   h += "</table>\n<p>Limits and their sources: ";
-  for (const auto& [name, text] : At(en, "limits").items())
+  for (const auto& [name, text] : MemberOrNull(en, "limits").items())
     h += fmt::format("<b>{}</b>: {}; ", EscapeHtml(name), EscapeHtml(text.is_string() ? text.get<std::string>() : ""));
   h += "(docs/assessment.md §5.3).</p>\n";
   return h;
@@ -197,59 +210,68 @@ std::string En14363Tables(const std::string& track, const json& en, int* failure
 /* The quasi-static curving table (summary.json curving): per wheelset and per wheel. */
 std::string CurvingTables(const std::string& track, const json& c) {
   if (!c.is_object()) return "<p>Not in this summary (written by an older ferro).</p>\n";
-  if (!At(c, "evaluated").is_boolean() || !At(c, "evaluated").get<bool>())
-    return "<p>No curving table: " + EscapeHtml(At(c, "note").is_string() ? At(c, "note").get<std::string>() : "") +
-           "</p>\n";
-  const json& section = At(c, "section");
-  const json& b = At(c, "balance");
+  if (!MemberOrNull(c, "evaluated").is_boolean() || !MemberOrNull(c, "evaluated").get<bool>())
+    return "<p>No curving table: " +
+           EscapeHtml(MemberOrNull(c, "note").is_string() ? MemberOrNull(c, "note").get<std::string>() : "") + "</p>\n";
+  const json& section = MemberOrNull(c, "section");
+  const json& b = MemberOrNull(c, "balance");
   std::string h = fmt::format(
       "<p>The arc of R = {} m (cant angle {} mrad), s = {} … {} m; every wheelset on it for t = {} … {} s ({} m "
       "at {} km/h). Medians there.</p>\n",
-      Number(At(c, "radius_m"), 1.0, "{:.0f}"), Number(At(c, "cant_angle_rad"), 1e3, "{:.1f}"),
-      Number(At(c, "arc_s_m")[0], 1.0, "{:.0f}"), Number(At(c, "arc_s_m")[1], 1.0, "{:.0f}"),
-      Number(At(section, "t_start_s"), 1.0, "{:.2f}"), Number(At(section, "t_end_s"), 1.0, "{:.2f}"),
-      Number(At(section, "length_m"), 1.0, "{:.1f}"), Number(At(section, "speed_m_s"), 3.6, "{:.1f}"));
+      Number(MemberOrNull(c, "radius_m"), 1.0, "{:.0f}"), Number(MemberOrNull(c, "cant_angle_rad"), 1e3, "{:.1f}"),
+      Number(MemberOrNull(c, "arc_s_m")[0], 1.0, "{:.0f}"), Number(MemberOrNull(c, "arc_s_m")[1], 1.0, "{:.0f}"),
+      Number(MemberOrNull(section, "t_start_s"), 1.0, "{:.2f}"),
+      Number(MemberOrNull(section, "t_end_s"), 1.0, "{:.2f}"), Number(MemberOrNull(section, "length_m"), 1.0, "{:.1f}"),
+      Number(MemberOrNull(section, "speed_m_s"), 3.6, "{:.1f}"));
   h += fmt::format("<table id=\"curving-wheelsets-{}\">\n", track) +
        Header({"wheelset", "lateral shift y (mm)", "angle of attack (mrad)", "ΣY<sub>qst</sub> (kN)"});
-  for (const auto& [name, w] : At(c, "wheelsets").items())
-    h += "<tr>" + Cell(name) + Cell(Number(At(w, "lateral_shift_m"), 1e3, "{:.2f}")) +
-         Cell(Number(At(w, "angle_of_attack_rad"), 1e3, "{:.2f}")) + Cell(Number(At(w, "sum_Y_qst_N"), 1e-3, "{:.2f}")) +
-         "</tr>\n";
+  for (const auto& [name, w] : MemberOrNull(c, "wheelsets").items())
+    h += "<tr>" + Cell(name) + Cell(Number(MemberOrNull(w, "lateral_shift_m"), 1e3, "{:.2f}")) +
+         Cell(Number(MemberOrNull(w, "angle_of_attack_rad"), 1e3, "{:.2f}")) +
+         Cell(Number(MemberOrNull(w, "sum_Y_qst_N"), 1e-3, "{:.2f}")) + "</tr>\n";
   h += "</table>\n";
   h += fmt::format("<table id=\"curving-wheels-{}\">\n", track) +
-       Header({"wheel", "Y<sub>qst</sub> (kN)", "Q<sub>qst</sub> (kN)", "contact angle (°)", "flange contact (% of time)"});
-  for (const auto& [name, w] : At(c, "wheels").items())
-    h += "<tr>" + Cell(name) + Cell(Number(At(w, "Y_qst_N"), 1e-3, "{:.2f}")) + Cell(Number(At(w, "Q_qst_N"), 1e-3, "{:.2f}")) +
-         Cell(Number(At(w, "contact_angle_rad"), 180.0 / 3.14159265358979323846, "{:.1f}")) +
-         Cell(Number(At(w, "flange_contact_share"), 100.0, "{:.0f}")) + "</tr>\n";
+       Header({"wheel", "Y<sub>qst</sub> (kN)", "Q<sub>qst</sub> (kN)", "contact angle (°)",
+               "flange contact (% of time)"});
+  for (const auto& [name, w] : MemberOrNull(c, "wheels").items())
+    h += "<tr>" + Cell(name) + Cell(Number(MemberOrNull(w, "Y_qst_N"), 1e-3, "{:.2f}")) +
+         Cell(Number(MemberOrNull(w, "Q_qst_N"), 1e-3, "{:.2f}")) +
+         Cell(Number(MemberOrNull(w, "contact_angle_rad"), 180.0 / 3.14159265358979323846, "{:.1f}")) +
+         Cell(Number(MemberOrNull(w, "flange_contact_share"), 100.0, "{:.0f}")) + "</tr>\n";
   h += "</table>\n";
-  h += fmt::format("<p>Force balance of steady curving, M (V² κ − g) with M = {} kg: ΣY {} kN (balance {} kN), ΣQ {} kN "
-                   "(balance {} kN).</p>\n",
-                   Number(At(b, "vehicle_mass_kg"), 1.0, "{:.0f}"), Number(At(b, "sum_Y_qst_N"), 1e-3, "{:.2f}"),
-                   Number(At(b, "expected_sum_Y_N"), 1e-3, "{:.2f}"), Number(At(b, "sum_Q_qst_N"), 1e-3, "{:.1f}"),
-                   Number(At(b, "expected_sum_Q_N"), 1e-3, "{:.1f}"));
+  h += fmt::format(
+      "<p>Force balance of steady curving, M (V² κ − g) with M = {} kg: ΣY {} kN (balance {} kN), ΣQ {} kN "
+      "(balance {} kN).</p>\n",
+      Number(MemberOrNull(b, "vehicle_mass_kg"), 1.0, "{:.0f}"), Number(MemberOrNull(b, "sum_Y_qst_N"), 1e-3, "{:.2f}"),
+      Number(MemberOrNull(b, "expected_sum_Y_N"), 1e-3, "{:.2f}"),
+      Number(MemberOrNull(b, "sum_Q_qst_N"), 1e-3, "{:.1f}"),
+      Number(MemberOrNull(b, "expected_sum_Q_N"), 1e-3, "{:.1f}"));
   return h;
 }
 
 std::string En12299Table(const std::string& track, const json& ride) {
   std::string h;
-  if (!At(ride, "points").is_object()) {
-    return fmt::format("<p id=\"en12299-{}\">Not evaluated: {}</p>\n", track,
-                       EscapeHtml(At(ride, "note").is_string() ? At(ride, "note").get<std::string>() : ""));
+  if (!MemberOrNull(ride, "points").is_object()) {
+    return fmt::format(
+        "<p id=\"en12299-{}\">Not evaluated: {}</p>\n", track,
+        EscapeHtml(MemberOrNull(ride, "note").is_string() ? MemberOrNull(ride, "note").get<std::string>() : ""));
   }
-  if (At(ride, "short_record").is_boolean() && At(ride, "short_record").get<bool>())
+  if (MemberOrNull(ride, "short_record").is_boolean() && MemberOrNull(ride, "short_record").get<bool>())
     h += fmt::format("<p class=\"notes\"><b>Short record ({} s):</b> {}</p>\n",
-                     Number(At(ride, "duration_s"), 1.0, "{:.1f}"), EscapeHtml(At(ride, "note").get<std::string>()));
+                     Number(MemberOrNull(ride, "duration_s"), 1.0, "{:.1f}"),
+                     EscapeHtml(MemberOrNull(ride, "note").get<std::string>()));
   h += fmt::format("<table id=\"en12299-{}\">\n", track) +
-       Header({"floor point", "N<sub>MV</sub>", "scale", "partial period", "5 s blocks", "P95 x (m/s²)",
-               "P95 y", "P95 z", "Wz x", "Wz y", "Wz z", "max Cc x (m/s²)", "max Cc y", "max Cc z"});
-  for (const auto& [name, p] : At(ride, "points").items()) {
-    h += "<tr>" + Cell(name) + Cell(Number(At(p, "n_mv"), 1.0, "{:.3f}")) +
-         Cell(At(p, "n_mv_scale").is_string() ? At(p, "n_mv_scale").get<std::string>() : "—") +
-         Cell(At(p, "partial_period").is_boolean() && At(p, "partial_period").get<bool>() ? "yes" : "no") +
-         Cell(Number(At(p, "num_blocks"), 1.0, "{:.0f}"));
+       Header({"floor point", "N<sub>MV</sub>", "scale", "partial period", "5 s blocks", "P95 x (m/s²)", "P95 y",
+               "P95 z", "Wz x", "Wz y", "Wz z", "max Cc x (m/s²)", "max Cc y", "max Cc z"});
+  for (const auto& [name, p] : MemberOrNull(ride, "points").items()) {
+    h += "<tr>" + Cell(name) + Cell(Number(MemberOrNull(p, "n_mv"), 1.0, "{:.3f}")) +
+         Cell(MemberOrNull(p, "n_mv_scale").is_string() ? MemberOrNull(p, "n_mv_scale").get<std::string>() : "—") +
+         Cell(MemberOrNull(p, "partial_period").is_boolean() && MemberOrNull(p, "partial_period").get<bool>() ? "yes"
+                                                                                                              : "no") +
+         Cell(Number(MemberOrNull(p, "num_blocks"), 1.0, "{:.0f}"));
     for (const char* group : {"p95_m_s2", "wz", "max_cc_m_s2"})
-      for (const char* axis : {"x", "y", "z"}) h += Cell(Number(At(At(p, group), axis), 1.0, "{:.3f}"));
+      for (const char* axis : {"x", "y", "z"})
+        h += Cell(Number(MemberOrNull(MemberOrNull(p, group), axis), 1.0, "{:.3f}"));
     h += "</tr>\n";
   }
   return h + "</table>\n";
@@ -302,9 +324,10 @@ RunReportInfo WriteRunReport(const std::string& dir) {
     if (fs::is_regular_file(root / t / "summary.json")) tracks.emplace_back(t, root / t);
   if (tracks.empty() && fs::is_regular_file(root / "summary.json")) tracks.emplace_back(root.filename().string(), root);
   if (tracks.empty())
-    throw InputError(fmt::format("{}: error: report: no run output; expected flexible/summary.json and/or "
-                                 "rigid/summary.json (the folder of `ferro run --out`)\n",
-                                 dir));
+    throw InputError(
+        fmt::format("{}: error: report: no run output; expected flexible/summary.json and/or "
+                    "rigid/summary.json (the folder of `ferro run --out`)\n",
+                    dir));
   RunReportInfo info;
   info.path = (root / "report.html").string();
   std::string body;
@@ -318,32 +341,28 @@ RunReportInfo WriteRunReport(const std::string& dir) {
   // 2. Per track: outcome, hunting, EN 14363, EN 12299, notes.
   for (const auto& [track, folder] : tracks) {
     const fs::path summary_path = folder / "summary.json";
-    json s;
-    try {
-      s = json::parse(ReadFile(summary_path));
-    } catch (const json::parse_error& e) {
-      throw InputError(fmt::format("{}: error: summary: not valid JSON ({})\n", summary_path.string(), e.what()));
-    }
+    const json s = ReadJsonFile(summary_path.string(), "summary");
     ++info.tracks;
     body += fmt::format("<h2 id=\"track-{0}\">{0} track</h2>\n<h3>Run</h3>\n", EscapeHtml(track));
     body += RunTable(track, s);
     body += "<h3>Hunting (lateral motion of the wheelsets after skip_time)</h3>\n" + HuntingTable(track, s);
-    const json& en = At(s, "en14363");
+    const json& en = MemberOrNull(s, "en14363");
     body += "<h3>EN 14363: running safety, track loading, ride</h3>\n";
     if (en.is_object()) {
       body += En14363Tables(track, en, &info.failed_checks);
       body += fmt::format("<p>All EN 14363 checks with a limit: {}</p>\n",
-                          At(en, "all_pass").is_boolean() ? (At(en, "all_pass").get<bool>() ? "pass" : "FAIL")
-                                                          : "not evaluated");
+                          MemberOrNull(en, "all_pass").is_boolean()
+                              ? (MemberOrNull(en, "all_pass").get<bool>() ? "pass" : "FAIL")
+                              : "not evaluated");
     } else {
       body += "<p>Not in this summary (written by an older ferro).</p>\n";
     }
-    body += "<h3>Curving: quasi-static values on the arc</h3>\n" + CurvingTables(track, At(s, "curving"));
-    body += "<h3>Track loading under the wheels</h3>\n" + TrackLoadingTable(track, At(s, "track_loading"));
-    body += "<h3>EN 12299: ride comfort on the floor</h3>\n" + En12299Table(track, At(s, "en12299"));
-    if (At(en, "notes").is_array() && !At(en, "notes").empty()) {
+    body += "<h3>Curving: quasi-static values on the arc</h3>\n" + CurvingTables(track, MemberOrNull(s, "curving"));
+    body += "<h3>Track loading under the wheels</h3>\n" + TrackLoadingTable(track, MemberOrNull(s, "track_loading"));
+    body += "<h3>EN 12299: ride comfort on the floor</h3>\n" + En12299Table(track, MemberOrNull(s, "en12299"));
+    if (MemberOrNull(en, "notes").is_array() && !MemberOrNull(en, "notes").empty()) {
       body += "<h3>Notes</h3>\n<ul class=\"notes\">\n";
-      for (const json& n : At(en, "notes")) body += "<li>" + EscapeHtml(n.get<std::string>()) + "</li>\n";
+      for (const json& n : MemberOrNull(en, "notes")) body += "<li>" + EscapeHtml(n.get<std::string>()) + "</li>\n";
       body += "</ul>\n";
     }
   }
@@ -357,8 +376,9 @@ RunReportInfo WriteRunReport(const std::string& dir) {
   body += "<h2>Plots</h2>\n<div id=\"plots\">\n";
   if (pngs.empty()) body += "<p>No plots in this folder (run `ferro report` without --no-plots).</p>\n";
   for (const fs::path& p : pngs) {
-    body += fmt::format("<figure><img alt=\"{0}\" src=\"data:image/png;base64,{1}\"><figcaption>{0}</figcaption></figure>\n",
-                        EscapeHtml(p.filename().string()), Base64(ReadFile(p)));
+    body += fmt::format(
+        "<figure><img alt=\"{0}\" src=\"data:image/png;base64,{1}\"><figcaption>{0}</figcaption></figure>\n",
+        EscapeHtml(p.filename().string()), Base64(ReadFile(p)));
     ++info.images;
   }
   body += "</div>\n";

@@ -18,10 +18,10 @@ namespace ferro::results {
 
 /// What WriteRunReport wrote.
 struct RunReportInfo {
-  std::string path{};     ///< DIR/report.html.
-  int tracks{0};          ///< track models reported.
-  int images{0};          ///< PNGs embedded.
-  int failed_checks{0};   ///< pass/fail cells that are "fail".
+  std::string path{};    ///< DIR/report.html.
+  int tracks{0};         ///< track models reported.
+  int images{0};         ///< PNGs embedded.
+  int failed_checks{0};  ///< pass/fail cells that are "fail".
 };
 
 /// Writes DIR/report.html.

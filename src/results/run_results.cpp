@@ -25,18 +25,19 @@ namespace {
 constexpr int kFiles = 5;
 constexpr const char* kFileNames[kFiles] = {"wheelsets.csv", "wheels.csv", "axles.csv", "carbody.csv", "rails.csv"};
 
-double Now() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
+double Now() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
 
 const char* kSides[2] = {"left", "right"};
 
 }  // namespace
 
 RunResultWriter::RunResultWriter(const cosim::CoupledModel& model, const cosim::RunParameters& parameters,
-                                 const std::string& dir, const std::string& label, bool progress,
-                                 ResultFileMode mode)
-    : model_(model), parameters_(parameters), dir_(dir), label_(label), progress_(progress),
+                                 const std::string& dir, const std::string& label, bool progress, ResultFileMode mode)
+    : model_(model),
+      parameters_(parameters),
+      dir_(dir),
+      label_(label),
+      progress_(progress),
       history_(model, parameters) {
   fs::create_directories(dir);
   const auto& names = model.run.vehicle.wheelsets;
@@ -98,7 +99,8 @@ void RunResultWriter::SaveState(const std::string& prefix, StateArchive* a) cons
   a->PutDoubleList(prefix + "wheel_maxima", wheels);
   std::vector<double> track_loads;
   for (const TrackLoadMaxima& m : track_load_max_)
-    track_loads.insert(track_loads.end(), {m.max_deflection, m.max_pad_vertical, m.max_abs_pad_lateral, m.max_foundation});
+    track_loads.insert(track_loads.end(),
+                       {m.max_deflection, m.max_pad_vertical, m.max_abs_pad_lateral, m.max_foundation});
   a->PutDoubleList(prefix + "track_load_maxima", track_loads);
   a->PutDoubleList(prefix + "axle_maxima", axles);
   a->PutInteger(prefix + "counted_frames", counted_frames_);
@@ -225,7 +227,8 @@ bool RunResultWriter::OnFrame(const cosim::RunFrame& f) {
   if (model_.carbody >= 0 && f.vehicle != nullptr && f.vehicle->workspace != nullptr) {
     const multibody::State& st = *f.vehicle->state;
     const VecX& vdot = f.vehicle->workspace->vdot;
-    const Eigen::Isometry3d X_WT = model_.reference->FrameAt(nw > 0 ? 0.5 * (ws[0].s + ws[static_cast<size_t>(nw - 1)].s) : 0.0);
+    const Eigen::Isometry3d X_WT =
+        model_.reference->FrameAt(nw > 0 ? 0.5 * (ws[0].s + ws[static_cast<size_t>(nw - 1)].s) : 0.0);
     for (int i = 0; i < 3; ++i) {
       const Vec3 a_W = cosim::CalcPointAcceleration(st, vdot, model_.carbody, carbody_points_[i]);
       ay[i] = a_W.dot(X_WT.linear().col(1));
@@ -283,7 +286,8 @@ std::string RunResultWriter::Finish(const cosim::RunOutcome& outcome) {
   if (!outcome.completed) j["failure"] = outcome.failure;
   j["t_end"] = outcome.t_end;
   j["exchange_steps"] = outcome.steps;
-  j["track_iterations_per_step"] = outcome.steps > 0 ? static_cast<double>(outcome.track_iterations) / outcome.steps : 0.0;
+  j["track_iterations_per_step"] =
+      outcome.steps > 0 ? static_cast<double>(outcome.track_iterations) / outcome.steps : 0.0;
   j["track_solves_per_step"] = outcome.steps > 0 ? static_cast<double>(outcome.track_solves) / outcome.steps : 0.0;
   j["vehicle_rhs_evaluations"] = outcome.vehicle_rhs;
   j["wall_seconds"] = outcome.wall_seconds;
@@ -331,8 +335,8 @@ std::string RunResultWriter::Finish(const cosim::RunOutcome& outcome) {
     m["curving_offset_removed"] = h.curving_offset_removed;
     m["quasi_static_max_abs_m"] = h.quasi_static_max_abs;
     m["quasi_static_end_m"] = h.quasi_static_end;
-    all_decay = all_decay && (h.verdict == cosim::HuntingVerdict::kDecaying ||
-                              h.verdict == cosim::HuntingVerdict::kTooSmallToTell);
+    all_decay = all_decay &&
+                (h.verdict == cosim::HuntingVerdict::kDecaying || h.verdict == cosim::HuntingVerdict::kTooSmallToTell);
     w[name_of(k)] = m;
   }
   j["wheelsets"] = w;
@@ -437,11 +441,11 @@ std::string RunResultWriter::Finish(const cosim::RunOutcome& outcome) {
                           : "after skip_time: the largest unfiltered Q over Q0; the rail deflection and the pad and "
                             "sleeper loads need the FE track (docs/cosim.md section 4)"}};
   }
-  j["limits"] = {{"Y_over_Q_Nadal_EN14363", kNadal},
-                 {"track_shift_force_Prudhomme_N", prudhomme},
-                 {"track_shift_force_Prudhomme_formula",
-                  "10e3 + P/3, P the static axle load in N (axles.*.static_axle_load_P_N)"},
-                 {"wheel_unloading_EN14363", kUnloading}};
+  j["limits"] = {
+      {"Y_over_Q_Nadal_EN14363", kNadal},
+      {"track_shift_force_Prudhomme_N", prudhomme},
+      {"track_shift_force_Prudhomme_formula", "10e3 + P/3, P the static axle load in N (axles.*.static_axle_load_P_N)"},
+      {"wheel_unloading_EN14363", kUnloading}};
   const bool have = any && !axle_max_.empty();
   json checks;
   checks["Y_over_Q_Nadal"] = {{"max", have ? json(worst_y_q) : json(nullptr)},
@@ -464,8 +468,8 @@ std::string RunResultWriter::Finish(const cosim::RunOutcome& outcome) {
                           "means of filtered signals: these checks are on the safe side)"
                         : "no output at or after skip_time: nothing to check";
   j["checks"] = checks;
-  j["limits_pass"] = have ? json(worst_y_q <= kNadal && worst_unloading <= kUnloading && worst_ratio <= 1.0)
-                          : json(nullptr);
+  j["limits_pass"] =
+      have ? json(worst_y_q <= kNadal && worst_unloading <= kUnloading && worst_ratio <= 1.0) : json(nullptr);
   // The EN 14363 / EN 12299 assessment of the recorded histories, and its files.
   std::vector<double> q0(wheel_max_.size());
   AssessmentNames assessment_names;
@@ -480,8 +484,8 @@ std::string RunResultWriter::Finish(const cosim::RunOutcome& outcome) {
   const cosim::RunAssessmentInput input = cosim::MakeRunAssessmentInput(model_, parameters_, q0);
   const cosim::RunAssessmentOptions options;
   const cosim::RunAssessment assessment = cosim::AssessRun(history_.history(), input, options);
-  const json sections =
-      WriteRunAssessment(dir_, assessment_names, history_.history(), history_.floor_points(), input, options, assessment);
+  const json sections = WriteRunAssessment(dir_, assessment_names, history_.history(), history_.floor_points(), input,
+                                           options, assessment);
   j["en14363"] = sections["en14363"];
   j["en12299"] = sections["en12299"];
   j["curving"] = sections["curving"];

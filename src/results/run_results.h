@@ -76,13 +76,13 @@ class RunResultWriter final : public cosim::RunObserver {
   double t_max_y_q_{0.0};
   /* Per wheel w = 2k + side, after skip_time (the static load Q0 from the first frame). */
   struct WheelMaxima {
-    double q0{0.0};          // N
-    double max_q{0.0};       // N
-    double max_abs_y{0.0};   // N
-    double max_tgamma{0.0};  // N
-    double max_y_q{0.0};     // −
-    double t_max_y_q{0.0};   // s
-    double max_unloading{0.0};  // max −ΔQ/Q, −
+    double q0{0.0};               // N
+    double max_q{0.0};            // N
+    double max_abs_y{0.0};        // N
+    double max_tgamma{0.0};       // N
+    double max_y_q{0.0};          // −
+    double t_max_y_q{0.0};        // s
+    double max_unloading{0.0};    // max −ΔQ/Q, −
     double t_max_unloading{0.0};  // s
   };
   /* Per axle k, after skip_time. */
@@ -98,10 +98,10 @@ class RunResultWriter final : public cosim::RunObserver {
     double max_foundation{0.0};       // largest foundation force of that sleeper, N
   };
   std::vector<TrackLoadMaxima> track_load_max_{};  // (2 n_wheelsets)
-  bool track_load_partial_{false};  // resumed from a checkpoint written before they were recorded
-  std::vector<WheelMaxima> wheel_max_{};  // (2 n_wheelsets)
-  std::vector<AxleMaxima> axle_max_{};    // (n_wheelsets)
-  long counted_frames_{0};                // frames at or after skip_time
+  bool track_load_partial_{false};                 // resumed from a checkpoint written before they were recorded
+  std::vector<WheelMaxima> wheel_max_{};           // (2 n_wheelsets)
+  std::vector<AxleMaxima> axle_max_{};             // (n_wheelsets)
+  long counted_frames_{0};                         // frames at or after skip_time
   double wall_start_{0.0};
   double progress_start_fraction_{0.0};  // of the duration, when this process took the run up
   double last_progress_{-1.0};

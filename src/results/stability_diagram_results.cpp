@@ -6,13 +6,16 @@
 #include <nlohmann/json.hpp>
 
 #include "common/error.h"
+#include "results/json_file.h"
 #include "results/critical_speed_results.h"
 
 namespace ferro::results {
 namespace {
 
 /* km/h, or null with nothing unstable on that branch. */
-nlohmann::json SpeedOrNull(double speed) { return std::isnan(speed) ? nlohmann::json(nullptr) : nlohmann::json(3.6 * speed); }
+nlohmann::json SpeedOrNull(double speed) {
+  return std::isnan(speed) ? nlohmann::json(nullptr) : nlohmann::json(3.6 * speed);
+}
 
 /* The end amplitude in mm, null for a run that stopped (it has none). */
 nlohmann::json AmplitudeOrNull(const cosim::CriticalSpeedRun& r) {
@@ -37,8 +40,7 @@ void StabilityDiagramCsvWriter::Write(const std::string& track_label, const cosi
 
 void WriteStabilityDiagramJson(const std::string& path,
                                const std::vector<std::pair<std::string, cosim::StabilityDiagram>>& diagrams,
-                               const cosim::StabilityDiagramSpec& spec,
-                               const std::string& failure) {
+                               const cosim::StabilityDiagramSpec& spec, const std::string& failure) {
   nlohmann::json result;
   for (const auto& [label, d] : diagrams) {
     nlohmann::json r;
@@ -68,9 +70,7 @@ void WriteStabilityDiagramJson(const std::string& path,
   // A study stopped before its end (an interrupt) holds only the track models it finished.
   result["completed"] = failure.empty();
   if (!failure.empty()) result["failure"] = failure;
-  std::ofstream out(path);
-  FERRO_THROW_UNLESS(out.good(), fmt::format("cannot write '{}'", path));
-  out << result.dump(2) << "\n";
+  WriteJsonFile(path, result);
 }
 
 }  // namespace ferro::results

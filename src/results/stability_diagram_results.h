@@ -38,7 +38,6 @@ class StabilityDiagramCsvWriter {
 /// @throws ferro::Error if the file cannot be written.
 void WriteStabilityDiagramJson(const std::string& path,
                                const std::vector<std::pair<std::string, cosim::StabilityDiagram>>& diagrams,
-                               const cosim::StabilityDiagramSpec& spec,
-                               const std::string& failure = "");
+                               const cosim::StabilityDiagramSpec& spec, const std::string& failure = "");
 
 }  // namespace ferro::results

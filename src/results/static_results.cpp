@@ -70,14 +70,11 @@ void WriteStaticSummaryJson(const track::TrackModel& model, const track::StaticS
   nlohmann::json j;
   j["analysis"] = "track-static";
   j["units"] = "SI (m, rad, N, s)";
-  j["model"] = {{"name", model.spec().name},
-                {"length", model.length()},
-                {"nodes", model.mesh().num_nodes()},
-                {"dofs", model.mesh().num_dofs()},
-                {"beams", model.mesh().beams.size()},
-                {"springs", model.mesh().springs.size()},
-                {"sleepers", model.sleepers().size()},
-                {"include_gravity", model.spec().static_analysis.include_gravity}};
+  j["model"] = {
+      {"name", model.spec().name},           {"length", model.length()},
+      {"nodes", model.mesh().num_nodes()},   {"dofs", model.mesh().num_dofs()},
+      {"beams", model.mesh().beams.size()},  {"springs", model.mesh().springs.size()},
+      {"sleepers", model.sleepers().size()}, {"include_gravity", model.spec().static_analysis.include_gravity}};
   auto response = [&](const std::vector<track::LoadedPointResult>& loaded, const track::ExtremeDisplacement& right,
                       const track::ExtremeDisplacement& left, const track::ExtremeDisplacement& sleepers) {
     nlohmann::json r;
@@ -90,8 +87,12 @@ void WriteStaticSummaryJson(const track::TrackModel& model, const track::StaticS
       points.push_back({{"name", p.name},
                         {"rail", p.rail == track::RailSide::kLeft ? "left" : "right"},
                         {"s", p.s},
-                        {"ux", d[0]}, {"uy", d[1]}, {"uz", d[2]},
-                        {"rx", d[3]}, {"ry", d[4]}, {"rz", d[5]}});
+                        {"ux", d[0]},
+                        {"uy", d[1]},
+                        {"uz", d[2]},
+                        {"rx", d[3]},
+                        {"ry", d[4]},
+                        {"rz", d[5]}});
     }
     r["loaded_points"] = points;
     return r;
@@ -117,8 +118,7 @@ void WriteStaticSummaryJson(const track::TrackModel& model, const track::StaticS
   out << j.dump(2) << '\n';
 }
 
-void WriteTrackVtk(const track::TrackModel& model, const VecX& u, double deformation_scale,
-                   const std::string& path) {
+void WriteTrackVtk(const track::TrackModel& model, const VecX& u, double deformation_scale, const std::string& path) {
   const auto& mesh = model.mesh();
   auto out = fmt::output_file(path);
   const int n = mesh.num_nodes();

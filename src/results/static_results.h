@@ -23,7 +23,6 @@ void WriteStaticSummaryJson(const track::TrackModel& model, const track::StaticS
 /// A VTK file of the mesh: beams and pads as lines, fields displacement, rotation, role and
 /// element group. With deformation_scale > 0 the points are moved by scale·u (the deformed
 /// mesh); with 0 they are the undeformed positions.
-void WriteTrackVtk(const track::TrackModel& model, const VecX& u, double deformation_scale,
-                   const std::string& path);
+void WriteTrackVtk(const track::TrackModel& model, const VecX& u, double deformation_scale, const std::string& path);
 
 }  // namespace ferro::results

@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "common/error.h"
+#include "results/json_file.h"
 
 namespace ferro::results {
 namespace {
@@ -25,8 +26,7 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 fs::path SummaryOf(const std::string& input, const std::string& track) {
   const fs::path p(input);
   if (fs::is_regular_file(p)) return p;
-  if (!fs::is_directory(p))
-    throw InputError(fmt::format("{}: error: test-zone: no such file or run folder\n", input));
+  if (!fs::is_directory(p)) throw InputError(fmt::format("{}: error: test-zone: no such file or run folder\n", input));
   if (!track.empty()) {
     const fs::path s = p / track / "summary.json";
     if (!fs::is_regular_file(s))
@@ -38,22 +38,12 @@ fs::path SummaryOf(const std::string& input, const std::string& track) {
     if (fs::is_regular_file(p / t / "summary.json")) found.push_back(p / t / "summary.json");
   if (found.size() == 1) return found.front();
   if (found.size() > 1)
-    throw InputError(fmt::format("{}: error: test-zone: the run folder has rigid and flexible results; expected "
-                                 "one; hint: --track rigid or --track flexible\n",
-                                 input));
+    throw InputError(
+        fmt::format("{}: error: test-zone: the run folder has rigid and flexible results; expected "
+                    "one; hint: --track rigid or --track flexible\n",
+                    input));
   if (fs::is_regular_file(p / "summary.json")) return p / "summary.json";
   throw InputError(fmt::format("{}: error: test-zone: no summary.json here, nor in rigid/ or flexible/\n", input));
-}
-
-json ReadSummary(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream text;
-  text << in.rdbuf();
-  try {
-    return json::parse(text.str());
-  } catch (const json::parse_error& e) {
-    throw InputError(fmt::format("{}: error: test-zone: not valid JSON ({})\n", path.string(), e.what()));
-  }
 }
 
 /* The value at `keys` of j as a number, NaN when absent or null. */
@@ -64,12 +54,6 @@ double NumberAt(const json& j, std::initializer_list<const char*> keys) {
     v = &(*v)[k];
   }
   return v->is_number() ? v->get<double>() : kNaN;
-}
-
-/* j[key], or null when j is not an object or has no such key (const json's [] would not check). */
-const json& Member(const json& j, const char* key) {
-  static const json kNull;
-  return j.is_object() && j.contains(key) ? j[key] : kNull;
 }
 
 /* A quantity's section value and limit: the largest value and the smallest limit over `items`. */
@@ -96,26 +80,36 @@ struct QuantityRule {
 
 const QuantityRule kRules[] = {
     {"Y_over_Q_2m", assessment::kTestZoneSafetyFactor,
-     [](const json& en) { return Largest(Member(en, "wheels"), {"Y_over_Q_2m", "max_abs"}, {"Y_over_Q_2m", "limit"}); }},
+     [](const json& en) {
+       return Largest(MemberOrNull(en, "wheels"), {"Y_over_Q_2m", "max_abs"}, {"Y_over_Q_2m", "limit"});
+     }},
     {"sum_Y_2m_N", assessment::kTestZoneSafetyFactor,
-     [](const json& en) { return Largest(Member(en, "axles"), {"sum_Y_2m_N", "max_abs"}, {"sum_Y_2m_N", "limit"}); }},
+     [](const json& en) {
+       return Largest(MemberOrNull(en, "axles"), {"sum_Y_2m_N", "max_abs"}, {"sum_Y_2m_N", "limit"});
+     }},
     {"Q_max_N", assessment::kTestZoneSafetyFactor,
-     [](const json& en) { return Largest(Member(en, "wheels"), {"Q_max_N", "value"}, {"Q_max_N", "limit"}); }},
+     [](const json& en) {
+       return Largest(MemberOrNull(en, "wheels"), {"Q_max_N", "value"}, {"Q_max_N", "limit"});
+     }},
     {"carbody_y_star_max_m_s2", assessment::kTestZoneRideFactor,
      [](const json& en) {
-       return Largest(Member(en, "carbody"), {"lateral_y_star", "max_abs_m_s2"}, {"lateral_y_star", "max_limit_m_s2"});
+       return Largest(MemberOrNull(en, "carbody"), {"lateral_y_star", "max_abs_m_s2"},
+                      {"lateral_y_star", "max_limit_m_s2"});
      }},
     {"carbody_z_star_max_m_s2", assessment::kTestZoneRideFactor,
      [](const json& en) {
-       return Largest(Member(en, "carbody"), {"vertical_z_star", "max_abs_m_s2"}, {"vertical_z_star", "max_limit_m_s2"});
+       return Largest(MemberOrNull(en, "carbody"), {"vertical_z_star", "max_abs_m_s2"},
+                      {"vertical_z_star", "max_limit_m_s2"});
      }},
     {"carbody_y_star_rms_m_s2", assessment::kTestZoneRideFactor,
      [](const json& en) {
-       return Largest(Member(en, "carbody"), {"lateral_y_star", "rms_m_s2"}, {"lateral_y_star", "rms_limit_m_s2"});
+       return Largest(MemberOrNull(en, "carbody"), {"lateral_y_star", "rms_m_s2"},
+                      {"lateral_y_star", "rms_limit_m_s2"});
      }},
     {"carbody_z_star_rms_m_s2", assessment::kTestZoneRideFactor,
      [](const json& en) {
-       return Largest(Member(en, "carbody"), {"vertical_z_star", "rms_m_s2"}, {"vertical_z_star", "rms_limit_m_s2"});
+       return Largest(MemberOrNull(en, "carbody"), {"vertical_z_star", "rms_m_s2"},
+                      {"vertical_z_star", "rms_limit_m_s2"});
      }},
 };
 
@@ -125,21 +119,23 @@ json Num(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
 
 TestZone AssessTestZone(const std::vector<std::string>& inputs, const std::string& track) {
   if (inputs.size() < 2)
-    throw InputError(fmt::format("test-zone: error: expected at least 2 sections (run folders or summary.json "
-                                 "files), got {}\n",
-                                 inputs.size()));
+    throw InputError(
+        fmt::format("test-zone: error: expected at least 2 sections (run folders or summary.json "
+                    "files), got {}\n",
+                    inputs.size()));
   if (!track.empty() && track != "rigid" && track != "flexible")
     throw InputError(fmt::format("--track: error: expected rigid or flexible, got '{}'\n", track));
   TestZone zone;
   std::vector<std::vector<SectionValue>> values(std::size(kRules));
   for (const std::string& input : inputs) {
     const fs::path path = SummaryOf(input, track);
-    const json s = ReadSummary(path);
-    const json& en = Member(s, "en14363");
-    if (!Member(en, "evaluated").is_boolean() || !Member(en, "evaluated").get<bool>())
-      throw InputError(fmt::format("{}: error: test-zone: the run has no evaluated EN 14363 section (too short, or "
-                                   "written by an older ferro)\n",
-                                   path.string()));
+    const json s = ReadJsonFile(path.string(), "test-zone");
+    const json& en = MemberOrNull(s, "en14363");
+    if (!MemberOrNull(en, "evaluated").is_boolean() || !MemberOrNull(en, "evaluated").get<bool>())
+      throw InputError(
+          fmt::format("{}: error: test-zone: the run has no evaluated EN 14363 section (too short, or "
+                      "written by an older ferro)\n",
+                      path.string()));
     zone.sections.push_back(path.string());
     for (size_t q = 0; q < std::size(kRules); ++q) values[q].push_back(kRules[q].read(en));
   }
@@ -167,7 +163,8 @@ TestZone AssessTestZone(const std::vector<std::string>& inputs, const std::strin
 void WriteTestZone(const TestZone& zone, const std::string& dir) {
   std::error_code ec;
   fs::create_directories(dir, ec);
-  if (ec) throw InputError(fmt::format("--out: error: cannot create the output directory '{}': {}\n", dir, ec.message()));
+  if (ec)
+    throw InputError(fmt::format("--out: error: cannot create the output directory '{}': {}\n", dir, ec.message()));
   json quantities = json::object();
   for (const TestZoneQuantity& q : zone.quantities)
     quantities[q.name] = {{"section_values", q.values},
@@ -180,9 +177,10 @@ void WriteTestZone(const TestZone& zone, const std::string& dir) {
                           {"limit", Num(q.limit)},
                           {"pass", q.has_limit ? json(q.pass) : json(nullptr)}};
   const json out = {
-      {"method", "EN 14363 simplified statistical evaluation of a test zone: x_hat = mean + k s over the sections' "
-                 "values (k = 3 running safety and track loading, 2.2 ride; UNVERIFIED constants; docs/assessment.md "
-                 "section 5.5)"},
+      {"method",
+       "EN 14363 simplified statistical evaluation of a test zone: x_hat = mean + k s over the sections' "
+       "values (k = 3 running safety and track loading, 2.2 ride; UNVERIFIED constants; docs/assessment.md "
+       "section 5.5)"},
       {"sections", zone.sections},
       {"quantities", quantities},
       {"all_pass", zone.all_pass}};

@@ -26,15 +26,15 @@ namespace ferro::results {
 /// One quantity over the zone.
 struct TestZoneQuantity {
   std::string name{};
-  std::vector<double> values{};          ///< (n_sections) section values
+  std::vector<double> values{};  ///< (n_sections) section values
   assessment::TestZoneEstimate estimate{};
-  double limit{0.0};                      ///< NaN: no limit
+  double limit{0.0};  ///< NaN: no limit
   bool has_limit{false};
-  bool pass{true};                        ///< estimate ≤ limit (true without a limit)
+  bool pass{true};  ///< estimate ≤ limit (true without a limit)
 };
 
 struct TestZone {
-  std::vector<std::string> sections{};   ///< the summary.json files read, in order
+  std::vector<std::string> sections{};  ///< the summary.json files read, in order
   std::vector<TestZoneQuantity> quantities{};
   bool all_pass{true};
 };

@@ -57,9 +57,8 @@ std::string JoinColumns(const std::vector<std::string>& columns) {
 
 }  // namespace
 
-bool ParseCsvTable(std::string_view text, const std::string& file,
-                   const std::vector<std::string>& expected_columns, const std::string& key_path,
-                   Diagnostics* diagnostics, CsvTable* out) {
+bool ParseCsvTable(std::string_view text, const std::string& file, const std::vector<std::string>& expected_columns,
+                   const std::string& key_path, Diagnostics* diagnostics, CsvTable* out) {
   *out = CsvTable{};
   out->file = file;
   int errors = 0;
@@ -98,17 +97,15 @@ bool ParseCsvTable(std::string_view text, const std::string& file,
         out->header_columns.push_back(cell.column);
       }
       if (!expected_columns.empty() && out->columns != expected_columns) {
-        report({file, line_number, 1},
-               fmt::format("unexpected CSV header; expected '{}', got '{}'",
-                           JoinColumns(expected_columns), std::string(trimmed)));
+        report({file, line_number, 1}, fmt::format("unexpected CSV header; expected '{}', got '{}'",
+                                                   JoinColumns(expected_columns), std::string(trimmed)));
         return false;
       }
       continue;
     }
     if (cells.size() != out->columns.size()) {
-      report({file, line_number, 1},
-             fmt::format("wrong number of columns; expected {} (as in the header '{}'), got {}",
-                         out->columns.size(), JoinColumns(out->columns), cells.size()));
+      report({file, line_number, 1}, fmt::format("wrong number of columns; expected {} (as in the header '{}'), got {}",
+                                                 out->columns.size(), JoinColumns(out->columns), cells.size()));
       continue;
     }
     std::vector<double> row(cells.size(), 0.0);
@@ -116,9 +113,8 @@ bool ParseCsvTable(std::string_view text, const std::string& file,
     for (size_t c = 0; c < cells.size(); ++c) {
       const std::optional<double> value = internal::ParseFiniteDouble(cells[c].text);
       if (!value) {
-        report({file, line_number, cells[c].column},
-               fmt::format("column '{}': expected a finite number, got '{}'", out->columns[c],
-                           std::string(cells[c].text)));
+        report({file, line_number, cells[c].column}, fmt::format("column '{}': expected a finite number, got '{}'",
+                                                                 out->columns[c], std::string(cells[c].text)));
         row_ok = false;
         continue;
       }
@@ -132,8 +128,7 @@ bool ParseCsvTable(std::string_view text, const std::string& file,
     report({file, 0, 0},
            fmt::format("the file has no header line; expected a header '{}' and data rows, got "
                        "an empty file",
-                       expected_columns.empty() ? std::string("<column names>")
-                                                : JoinColumns(expected_columns)));
+                       expected_columns.empty() ? std::string("<column names>") : JoinColumns(expected_columns)));
   }
   return errors == 0;
 }
@@ -157,17 +152,16 @@ bool ReadWholeFile(const std::string& path, std::string* text, std::string* why,
 }
 
 bool ReadCsvTable(const std::string& path, const std::vector<std::string>& expected_columns,
-                  const std::string& key_path, const SourceLocation& referenced_from,
-                  Diagnostics* diagnostics, CsvTable* out) {
+                  const std::string& key_path, const SourceLocation& referenced_from, Diagnostics* diagnostics,
+                  CsvTable* out) {
   *out = CsvTable{};
   std::string text, why;
   bool missing = false;
   if (!ReadWholeFile(path, &text, &why, &missing)) {
-    diagnostics->Error(referenced_from, key_path,
-                       fmt::format("cannot read the CSV file ({}); expected a readable CSV file, got '{}'{}", why,
-                                   path,
-                                   missing ? "; hint: relative paths are resolved against the model file's folder"
-                                           : ""));
+    diagnostics->Error(
+        referenced_from, key_path,
+        fmt::format("cannot read the CSV file ({}); expected a readable CSV file, got '{}'{}", why, path,
+                    missing ? "; hint: relative paths are resolved against the model file's folder" : ""));
     return false;
   }
   return ParseCsvTable(text, path, expected_columns, key_path, diagnostics, out);

@@ -23,21 +23,20 @@ inline constexpr int kMaxCsvErrorsPerFile = 20;
 
 /// A numeric table read from CSV.
 struct CsvTable {
-  std::string file{};                      ///< The file the table was read from.
-  std::vector<std::string> columns{};      ///< Header names, in file order.
-  std::vector<std::vector<double>> rows{}; ///< (n_rows x n_columns) values.
-  std::vector<int> row_lines{};            ///< (n_rows) 1-based line of each row in `file`.
-  int header_line{0};                      ///< 1-based line of the header (0: none).
-  std::vector<int> header_columns{};       ///< 1-based column of each header cell.
+  std::string file{};                       ///< The file the table was read from.
+  std::vector<std::string> columns{};       ///< Header names, in file order.
+  std::vector<std::vector<double>> rows{};  ///< (n_rows x n_columns) values.
+  std::vector<int> row_lines{};             ///< (n_rows) 1-based line of each row in `file`.
+  int header_line{0};                       ///< 1-based line of the header (0: none).
+  std::vector<int> header_columns{};        ///< 1-based column of each header cell.
 };
 
 /// Parses CSV `text`; `file` names it in messages and `key_path` is the model-file key that
 /// referenced it (e.g. "geometry.rails.right").
 /// @param expected_columns if not empty, the header must list exactly these names, in order.
 /// @returns true if no problem was found; `out` then holds the table.
-bool ParseCsvTable(std::string_view text, const std::string& file,
-                   const std::vector<std::string>& expected_columns, const std::string& key_path,
-                   Diagnostics* diagnostics, CsvTable* out);
+bool ParseCsvTable(std::string_view text, const std::string& file, const std::vector<std::string>& expected_columns,
+                   const std::string& key_path, Diagnostics* diagnostics, CsvTable* out);
 
 /// The whole file at `path` as text, for the readers of data files. On failure returns false with
 /// the reason in `why` ("no such file", "not a regular file", or the system's reason for a read
@@ -47,7 +46,7 @@ bool ReadWholeFile(const std::string& path, std::string* text, std::string* why,
 /// Reads and parses the CSV file at `path`. If the file cannot be read the error is located at
 /// `referenced_from` (the model-file value that named it).
 bool ReadCsvTable(const std::string& path, const std::vector<std::string>& expected_columns,
-                  const std::string& key_path, const SourceLocation& referenced_from,
-                  Diagnostics* diagnostics, CsvTable* out);
+                  const std::string& key_path, const SourceLocation& referenced_from, Diagnostics* diagnostics,
+                  CsvTable* out);
 
 }  // namespace ferro::schema

@@ -48,7 +48,8 @@ std::string ItemPath(const std::string& path, std::size_t i) { return fmt::forma
 std::string RangeText(const Range& r) {
   const bool lo = std::isfinite(r.lo), hi = std::isfinite(r.hi);
   if (lo && hi)
-    return fmt::format("{}{}, {}{}", r.lo_open ? "(" : "[", FormatDouble(r.lo), FormatDouble(r.hi), r.hi_open ? ")" : "]");
+    return fmt::format("{}{}, {}{}", r.lo_open ? "(" : "[", FormatDouble(r.lo), FormatDouble(r.hi),
+                       r.hi_open ? ")" : "]");
   if (lo) return fmt::format("{} {}", r.lo_open ? ">" : "≥", FormatDouble(r.lo));
   if (hi) return fmt::format("{} {}", r.hi_open ? "<" : "≤", FormatDouble(r.hi));
   return "";
@@ -149,7 +150,8 @@ std::string FileValueText(double si, const Unit& u) {
 std::string NumbersExpectation(const NumbersField& f) {
   const std::string shape = f.columns > 0 ? fmt::format("{} rows of {} numbers", f.count / f.columns, f.columns)
                                           : fmt::format("a list of {} numbers", f.count);
-  std::string s = NumberExpectation(NumberField{.key = "", .value = nullptr, .noun = shape.c_str(), .unit = f.unit, .range = f.range});
+  std::string s = NumberExpectation(
+      NumberField{.key = "", .value = nullptr, .noun = shape.c_str(), .unit = f.unit, .range = f.range});
   if (!f.components.empty()) s += fmt::format(" or a map with keys {}", internal::JoinBraced(f.components));
   return s;
 }
@@ -177,7 +179,11 @@ class Reader final : public Archive {
  public:
   Reader(const YamlNode* node, std::string path, SourceLocation owner, Diagnostics* d, SourceMap* sources,
          bool scalar_item = false)
-      : node_(node), path_(std::move(path)), owner_(std::move(owner)), d_(d), sources_(sources),
+      : node_(node),
+        path_(std::move(path)),
+        owner_(std::move(owner)),
+        d_(d),
+        sources_(sources),
         scalar_item_(scalar_item) {}
 
   void Number(const NumberField& f) override {
@@ -187,7 +193,8 @@ class Reader final : public Archive {
     const auto x = v->is_scalar() && !v->quoted ? internal::ParseFiniteDouble(v->scalar) : std::nullopt;
     if (!x || !InRange(*x, f.range)) {
       std::string hint;
-      if (!x && v->is_scalar() && v->quoted && internal::ParseFiniteDouble(v->scalar)) hint = "; hint: remove the quotes";
+      if (!x && v->is_scalar() && v->quoted && internal::ParseFiniteDouble(v->scalar))
+        hint = "; hint: remove the quotes";
       if (x && f.hint[0] != '\0') hint = fmt::format("; hint: {}", f.hint);
       Error(v, f.key, fmt::format("expected {}, got {}{}", NumberExpectation(f), v->Describe(), hint));
       return;
@@ -296,10 +303,11 @@ class Reader final : public Archive {
       return;
     }
     if (v->keys.size() < f.min_entries) {
-      d_->Error(KeyWhere(f.key), path,
-                fmt::format("expected at least {} {}{}, got {}", f.min_entries == 1 ? "one" : std::to_string(f.min_entries),
-                            f.item_noun, f.min_entries == 1 ? "" : "s",
-                            v->keys.empty() ? std::string("none") : std::to_string(v->keys.size())));
+      d_->Error(
+          KeyWhere(f.key), path,
+          fmt::format("expected at least {} {}{}, got {}", f.min_entries == 1 ? "one" : std::to_string(f.min_entries),
+                      f.item_noun, f.min_entries == 1 ? "" : "s",
+                      v->keys.empty() ? std::string("none") : std::to_string(v->keys.size())));
       return;
     }
     for (std::size_t k = 0; k < v->keys.size(); ++k) {
@@ -328,7 +336,10 @@ class Reader final : public Archive {
     if (v->is_map() && !f.components.empty()) {
       const auto declare = [&f](Archive* a) {
         for (std::size_t k = 0; k < f.components.size(); ++k)
-          a->Number({.key = f.components[k].c_str(), .value = &f.values[k], .unit = f.unit, .range = f.range,
+          a->Number({.key = f.components[k].c_str(),
+                     .value = &f.values[k],
+                     .unit = f.unit,
+                     .range = f.range,
                      .required = static_cast<int>(k) < f.required_components});
       };
       ReadMap(*v, path, KeyWhere(f.key), declare, nullptr, d_, sources_);
@@ -349,7 +360,8 @@ class Reader final : public Archive {
       } else if (!row.is_sequence() || row.items.size() != columns) {
         d_->Error(row.where, row_path, fmt::format("expected a list of {} numbers, got {}", columns, row.Describe()));
       } else {
-        for (std::size_t c = 0; c < columns; ++c) ReadNumber(row.items[c], ItemPath(row_path, c), number, &f.values[r * columns + c]);
+        for (std::size_t c = 0; c < columns; ++c)
+          ReadNumber(row.items[c], ItemPath(row_path, c), number, &f.values[r * columns + c]);
       }
     }
   }
@@ -387,8 +399,10 @@ class Reader final : public Archive {
     if (!message.empty()) d_->Warning(Get(key)->where, JoinKeyPath(path_, key), message);
   }
   void Locate(const char* key, SourceLocation* where) override {
-    if (key[0] == '\0') *where = owner_;
-    else if (const YamlNode* v = Get(key)) *where = v->where;
+    if (key[0] == '\0')
+      *where = owner_;
+    else if (const YamlNode* v = Get(key))
+      *where = v->where;
   }
   void Table(const TableField& f) override {
     const YamlNode* v = Get(f.key);
@@ -423,7 +437,9 @@ class Reader final : public Archive {
       for (std::size_t c = 0; c < row.items.size(); ++c) {
         const YamlNode& cell = row.items[c];
         const auto x = cell.is_scalar() && !cell.quoted ? internal::ParseFiniteDouble(cell.scalar) : std::nullopt;
-        if (!x) d_->Error(cell.where, ItemPath(ItemPath(path, i), c), fmt::format("expected a number, got {}", cell.Describe()));
+        if (!x)
+          d_->Error(cell.where, ItemPath(ItemPath(path, i), c),
+                    fmt::format("expected a number, got {}", cell.Describe()));
         values.push_back(x.value_or(0.0));
       }
       f.rows->push_back(std::move(values));
@@ -483,7 +499,9 @@ class Reader final : public Archive {
     }
     *out = *x * f.unit.to_si_mul / f.unit.to_si_div;
   }
-  void Error(const YamlNode* v, const char* key, std::string message) { d_->Error(v->where, KeyPath(key), std::move(message)); }
+  void Error(const YamlNode* v, const char* key, std::string message) {
+    d_->Error(v->where, KeyPath(key), std::move(message));
+  }
 
   const YamlNode* node_;
   std::string path_;
@@ -635,7 +653,9 @@ class Doc final : public Archive {
   void Integer(const IntegerField& f) override {
     Row(f.key, IntegerExpectation(f).substr(3), f.required ? "required" : fmt::format("{}", *f.value), f.doc);
   }
-  void Bool(const BoolField& f) override { Row(f.key, "true/false", f.required ? "required" : (*f.value ? "true" : "false"), f.doc); }
+  void Bool(const BoolField& f) override {
+    Row(f.key, "true/false", f.required ? "required" : (*f.value ? "true" : "false"), f.doc);
+  }
   void Text(const TextField& f) override {
     std::string type = "text";
     if (!f.choices.empty()) {
@@ -651,11 +671,12 @@ class Doc final : public Archive {
     std::string type = fmt::format("map, [below](#{})", Anchor(prefix_ + "-" + path));
     if (f.absent_word != nullptr) type += fmt::format(" or `{}`", f.absent_word);
     Row(f.key, type, f.required ? "required" : (f.present != nullptr && !*f.present ? "absent" : "see below"), f.doc);
-    nested_.push_back([prefix = prefix_, path, declare = f.declare](std::vector<std::pair<std::string, std::string>>* tables) {
-      Doc inner(prefix, path, tables);
-      declare(&inner);
-      inner.Flush();
-    });
+    nested_.push_back(
+        [prefix = prefix_, path, declare = f.declare](std::vector<std::pair<std::string, std::string>>* tables) {
+          Doc inner(prefix, path, tables);
+          declare(&inner);
+          inner.Flush();
+        });
   }
   void List(const ListField& f) override {
     const std::string path = JoinKeyPath(path_, f.key) + "[]";
@@ -685,8 +706,9 @@ class Doc final : public Archive {
       f.item(i, &e);
       defaults.push_back(e.scalar);
     }
-    const std::string def =
-        f.required ? std::string("required") : scalar ? fmt::format("`[{}]`", fmt::join(defaults, ", ")) : std::string("—");
+    const std::string def = f.required ? std::string("required")
+                            : scalar   ? fmt::format("`[{}]`", fmt::join(defaults, ", "))
+                                       : std::string("—");
     Row(f.key, type, def, f.doc);
   }
   void NamedMaps(const NamedMapsField& f) override {
@@ -741,8 +763,9 @@ class Doc final : public Archive {
     });
   }
   void Table(const TableField& f) override {
-    Row(f.key, fmt::format("CSV file (relative to this file; header `{}`) or list of rows [{}]", fmt::join(*f.columns, ","),
-                           fmt::join(*f.columns, ", ")),
+    Row(f.key,
+        fmt::format("CSV file (relative to this file; header `{}`) or list of rows [{}]", fmt::join(*f.columns, ","),
+                    fmt::join(*f.columns, ", ")),
         f.required ? "required" : "—", f.doc);
   }
 
@@ -753,7 +776,8 @@ class Doc final : public Archive {
   static std::string Anchor(const std::string& path) {
     std::string a;
     for (char c : path)
-      if (std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-') a += c == '_' ? '_' : static_cast<char>(std::tolower(c));
+      if (std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-')
+        a += c == '_' ? '_' : static_cast<char>(std::tolower(c));
     return a;
   }
 
@@ -790,7 +814,8 @@ bool ParseAndReadSchema(const std::string& yaml_text, const std::string& file, c
     bool handed_on = false;
     for (const auto& [path, into] : collector.subsystems) {
       const std::string& k = o.key_path;
-      if (k.size() > path.size() + 1 && k.compare(0, path.size(), path) == 0 && (k[path.size()] == '.' || k[path.size()] == '[')) {
+      if (k.size() > path.size() + 1 && k.compare(0, path.size(), path) == 0 &&
+          (k[path.size()] == '.' || k[path.size()] == '[')) {
         into->push_back(Override{k.substr(path.size() + (k[path.size()] == '.' ? 1 : 0)), o.value});
         handed_on = true;
       }
@@ -798,7 +823,8 @@ bool ParseAndReadSchema(const std::string& yaml_text, const std::string& file, c
     if (!handed_on && !internal::ApplyOverride(o.key_path, o.value, &root, diagnostics)) return false;
   }
   if (root.is_null() && root.where.file == file) {
-    diagnostics->Error({file, 0, 0}, "", "the model file is empty; expected a map with the keys of docs/model-format.md, got nothing");
+    diagnostics->Error({file, 0, 0}, "",
+                       "the model file is empty; expected a map with the keys of docs/model-format.md, got nothing");
     return false;
   }
   ReadSchema(root, file, declare, diagnostics, sources);
@@ -821,12 +847,15 @@ std::string DocumentSchema(const std::string& title, const std::function<void(Ar
   /* A table of plain keys (no nested maps) equal to one before it refers to that one. */
   for (std::size_t i = 0; i < tables.size(); ++i) {
     const auto& [path, rows] = tables[i];
-    const auto heading = [](const std::string& p) { return p.empty() ? std::string("top level") : fmt::format("`{}`", p); };
+    const auto heading = [](const std::string& p) {
+      return p.empty() ? std::string("top level") : fmt::format("`{}`", p);
+    };
     out += fmt::format("<a id=\"{}\"></a>\n**{}**\n\n", Doc::Anchor(title + "-" + path), heading(path));
     std::size_t same = rows.find("](#") == std::string::npos ? 0 : i;
     while (same < i && tables[same].second != rows) ++same;
     if (same < i)
-      out += fmt::format("The keys of [{}](#{}).\n\n", heading(tables[same].first), Doc::Anchor(title + "-" + tables[same].first));
+      out += fmt::format("The keys of [{}](#{}).\n\n", heading(tables[same].first),
+                         Doc::Anchor(title + "-" + tables[same].first));
     else
       out += fmt::format("| Key | Type | Default | Meaning |\n|---|---|---|---|\n{}\n", rows);
   }

@@ -64,10 +64,10 @@ struct Range {
   bool lo_open{false};
   bool hi_open{false};
 };
-inline Range Within(double lo, double hi) { return {lo, hi, false, false}; }            ///< [lo, hi]
-inline Range AboveUpTo(double lo, double hi) { return {lo, hi, true, false}; }          ///< (lo, hi]
-inline Range AtLeast(double lo) { return {lo, kInf, false, false}; }                    ///< [lo, ∞)
-inline Range Above(double lo) { return {lo, kInf, true, false}; }                       ///< (lo, ∞)
+inline Range Within(double lo, double hi) { return {lo, hi, false, false}; }    ///< [lo, hi]
+inline Range AboveUpTo(double lo, double hi) { return {lo, hi, true, false}; }  ///< (lo, hi]
+inline Range AtLeast(double lo) { return {lo, kInf, false, false}; }            ///< [lo, ∞)
+inline Range Above(double lo) { return {lo, kInf, true, false}; }               ///< (lo, ∞)
 inline constexpr Range kAnyNumber{};
 
 /// A number (double). `noun` names it in messages and docs ("a speed").
@@ -264,8 +264,8 @@ class Archive {
 
 /// An enum written as one of its names: `table` pairs each name with its value.
 template <typename E>
-void Choice(Archive* a, const char* key, E* value, const std::vector<std::pair<const char*, E>>& table,
-            const char* doc, bool required = false) {
+void Choice(Archive* a, const char* key, E* value, const std::vector<std::pair<const char*, E>>& table, const char* doc,
+            bool required = false) {
   std::string text;
   std::vector<std::string> names;
   for (const auto& [name, v] : table) {
@@ -317,7 +317,8 @@ void OptionalValue(Archive* a, const char* key, std::optional<T>* value, const T
                    const char* absent = "—") {
   bool present = value->has_value();
   T v = present ? **value : fallback;
-  a->Optional({.key = key, .present = &present, .declare = [&v, &declare](Archive* x) { declare(x, &v); }, .absent = absent});
+  a->Optional(
+      {.key = key, .present = &present, .declare = [&v, &declare](Archive* x) { declare(x, &v); }, .absent = absent});
   if (present) *value = v;
 }
 
@@ -358,8 +359,11 @@ void VariantOf(Archive* a, const char* key, E value, const std::vector<std::pair
     values.push_back(v);
     if (v == value) text = name;
   }
-  a->Variant({.key = key, .value = &text, .choices = names,
-              .declare = [values, declare](std::size_t i, Archive* x) { declare(values[i], x); }, .noun = noun});
+  a->Variant({.key = key,
+              .value = &text,
+              .choices = names,
+              .declare = [values, declare](std::size_t i, Archive* x) { declare(values[i], x); },
+              .noun = noun});
 }
 
 /// A check that exactly one of the optional keys is given (their OptionalField flags), reported
@@ -372,8 +376,8 @@ using SourceMap = ::ferro::SourceMap;
 /// Fills what `declare` names from `root` (a map). Errors go to `diagnostics`; keys the
 /// declaration does not name are errors with a did-you-mean hint. `sources` (optional) receives
 /// the location of every key read.
-void ReadSchema(const internal::YamlNode& root, const std::string& file,
-                const std::function<void(Archive*)>& declare, Diagnostics* diagnostics, SourceMap* sources = nullptr);
+void ReadSchema(const internal::YamlNode& root, const std::string& file, const std::function<void(Archive*)>& declare,
+                Diagnostics* diagnostics, SourceMap* sources = nullptr);
 
 /// Parses `yaml_text` (named `file` in messages), applies `overrides` (those aimed into subsystem
 /// files go to their `subsystem_overrides`), then ReadSchema. Returns false if nothing could be read.

@@ -32,8 +32,8 @@ struct ExpansionBudget {
 
 /* Converts a yaml-cpp node. If `fixed` is set, every node is located there (overrides).
    At the end of `budget` the conversion stops with one error. */
-void Convert(const YAML::Node& node, const std::string& file, const SourceLocation* fixed,
-             const std::string& path, Diagnostics* diagnostics, YamlNode* out, ExpansionBudget* budget) {
+void Convert(const YAML::Node& node, const std::string& file, const SourceLocation* fixed, const std::string& path,
+             Diagnostics* diagnostics, YamlNode* out, ExpansionBudget* budget) {
   out->where = fixed != nullptr ? *fixed : MakeLocation(file, node.Mark());
   if (budget->nodes <= 0) return;
   if (--budget->nodes == 0) {
@@ -46,9 +46,7 @@ void Convert(const YAML::Node& node, const std::string& file, const SourceLocati
   }
   switch (node.Type()) {
     case YAML::NodeType::Undefined:
-    case YAML::NodeType::Null:
-      out->kind = YamlNode::Kind::kNull;
-      return;
+    case YAML::NodeType::Null: out->kind = YamlNode::Kind::kNull; return;
     case YAML::NodeType::Scalar: {
       out->kind = YamlNode::Kind::kScalar;
       out->scalar = node.Scalar();
@@ -71,22 +69,19 @@ void Convert(const YAML::Node& node, const std::string& file, const SourceLocati
     case YAML::NodeType::Map: {
       out->kind = YamlNode::Kind::kMap;
       for (auto it = node.begin(); it != node.end(); ++it) {
-        const SourceLocation key_where =
-            fixed != nullptr ? *fixed : MakeLocation(file, it->first.Mark());
+        const SourceLocation key_where = fixed != nullptr ? *fixed : MakeLocation(file, it->first.Mark());
         if (!it->first.IsScalar()) {
-          diagnostics->Error(key_where, path,
-                             "expected a plain string as map key, got a complex key");
+          diagnostics->Error(key_where, path, "expected a plain string as map key, got a complex key");
           continue;
         }
         const std::string key = it->first.Scalar();
         const std::string child_path = path.empty() ? key : path + "." + key;
         const int previous = out->FindKey(key);
         if (previous >= 0) {
-          diagnostics->Error(
-              key_where, child_path,
-              fmt::format("duplicate key '{}'; expected each key once, got a second definition "
-                          "(the first is at line {}); hint: remove one of them",
-                          key, out->key_where[previous].line));
+          diagnostics->Error(key_where, child_path,
+                             fmt::format("duplicate key '{}'; expected each key once, got a second definition "
+                                         "(the first is at line {}); hint: remove one of them",
+                                         key, out->key_where[previous].line));
           continue;
         }
         YamlNode value;
@@ -107,9 +102,8 @@ void Convert(const YAML::Node& node, const std::string& file, const SourceLocati
   }
 }
 
-bool ParseWithYamlCpp(const std::string& text, const std::string& file,
-                      const SourceLocation* fixed, const std::string& key_path,
-                      const std::string& what, Diagnostics* diagnostics, YamlNode* out) {
+bool ParseWithYamlCpp(const std::string& text, const std::string& file, const SourceLocation* fixed,
+                      const std::string& key_path, const std::string& what, Diagnostics* diagnostics, YamlNode* out) {
   YAML::Node root;
   try {
     root = YAML::Load(text);
@@ -156,28 +150,22 @@ int YamlNode::FindKey(std::string_view key) const {
 
 std::string YamlNode::Describe() const {
   switch (kind) {
-    case Kind::kNull:
-      return "nothing (null)";
-    case Kind::kScalar:
-      return quoted ? fmt::format("the string \"{}\"", scalar) : fmt::format("'{}'", scalar);
-    case Kind::kMap:
-      return "a map";
-    case Kind::kSequence:
-      return fmt::format("a sequence of {} item{}", items.size(), items.size() == 1 ? "" : "s");
+    case Kind::kNull: return "nothing (null)";
+    case Kind::kScalar: return quoted ? fmt::format("the string \"{}\"", scalar) : fmt::format("'{}'", scalar);
+    case Kind::kMap: return "a map";
+    case Kind::kSequence: return fmt::format("a sequence of {} item{}", items.size(), items.size() == 1 ? "" : "s");
   }
   return "?";
 }
 
-bool ParseYaml(const std::string& text, const std::string& file, Diagnostics* diagnostics,
-               YamlNode* out) {
+bool ParseYaml(const std::string& text, const std::string& file, Diagnostics* diagnostics, YamlNode* out) {
   return ParseWithYamlCpp(text, file, nullptr, "", "YAML syntax error", diagnostics, out);
 }
 
-bool ParseYamlValue(const std::string& text, const SourceLocation& where,
-                    const std::string& key_path, Diagnostics* diagnostics, YamlNode* out) {
-  return ParseWithYamlCpp(text, where.file, &where, key_path,
-                          fmt::format("YAML syntax error in the value '{}'", text), diagnostics,
-                          out);
+bool ParseYamlValue(const std::string& text, const SourceLocation& where, const std::string& key_path,
+                    Diagnostics* diagnostics, YamlNode* out) {
+  return ParseWithYamlCpp(text, where.file, &where, key_path, fmt::format("YAML syntax error in the value '{}'", text),
+                          diagnostics, out);
 }
 
 bool ParseKeyPath(std::string_view path, std::vector<KeyPathStep>* steps, std::string* error) {
@@ -213,8 +201,7 @@ bool ParseKeyPath(std::string_view path, std::vector<KeyPathStep>* steps, std::s
     }
     if (!expect_key) return fail("expected '.' or '[' after ']'");
     const size_t end = path.find_first_of(".[]", i);
-    const std::string_view key =
-        path.substr(i, end == std::string_view::npos ? std::string_view::npos : end - i);
+    const std::string_view key = path.substr(i, end == std::string_view::npos ? std::string_view::npos : end - i);
     if (key.empty()) return fail("empty key");
     steps->push_back({std::string(key), -1});
     i += key.size();
@@ -223,8 +210,7 @@ bool ParseKeyPath(std::string_view path, std::vector<KeyPathStep>* steps, std::s
   return true;
 }
 
-bool ApplyOverride(const std::string& key_path, const std::string& value, YamlNode* root,
-                   Diagnostics* diagnostics) {
+bool ApplyOverride(const std::string& key_path, const std::string& value, YamlNode* root, Diagnostics* diagnostics) {
   const SourceLocation set_where{kSetFile, 0, 0};
   std::vector<KeyPathStep> steps;
   std::string why;
@@ -246,8 +232,7 @@ bool ApplyOverride(const std::string& key_path, const std::string& value, YamlNo
       if (node->is_null()) node->kind = YamlNode::Kind::kMap;
       if (!node->is_map()) {
         diagnostics->Error(set_where, prefix.empty() ? key_path : prefix,
-                           fmt::format("cannot set key '{}' here; expected a map, got {}",
-                                       step.key, node->Describe()));
+                           fmt::format("cannot set key '{}' here; expected a map, got {}", step.key, node->Describe()));
         return false;
       }
       int k = node->FindKey(step.key);
@@ -263,18 +248,17 @@ bool ApplyOverride(const std::string& key_path, const std::string& value, YamlNo
     } else {
       if (node->is_null()) node->kind = YamlNode::Kind::kSequence;
       if (!node->is_sequence()) {
-        diagnostics->Error(set_where, prefix,
-                           fmt::format("cannot index with [{}]; expected a sequence, got {}",
-                                       step.index, node->Describe()));
+        diagnostics->Error(
+            set_where, prefix,
+            fmt::format("cannot index with [{}]; expected a sequence, got {}", step.index, node->Describe()));
         return false;
       }
       const int size = static_cast<int>(node->items.size());
       if (step.index > size) {
-        diagnostics->Error(
-            set_where, prefix,
-            fmt::format("index out of range; expected an index in [0, {}] ({} appends an item), "
-                        "got {}",
-                        size, size, step.index));
+        diagnostics->Error(set_where, prefix,
+                           fmt::format("index out of range; expected an index in [0, {}] ({} appends an item), "
+                                       "got {}",
+                                       size, size, step.index));
         return false;
       }
       if (step.index == size) {
@@ -320,8 +304,7 @@ std::optional<double> ParseFiniteDouble(std::string_view text) {
   const char c = text.front();
   if (!(std::isdigit(static_cast<unsigned char>(c)) || c == '-' || c == '.')) return std::nullopt;
   double value = 0.0;
-  const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), value,
-                                         std::chars_format::general);
+  const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), value, std::chars_format::general);
   if (ec != std::errc() || ptr != text.data() + text.size()) return std::nullopt;
   if (!std::isfinite(value)) return std::nullopt;
   return value;
@@ -339,18 +322,15 @@ std::optional<long long> ParseInteger(std::string_view text) {
 std::string FormatDouble(double value) { return fmt::format("{}", value); }
 
 std::string FormatYamlString(std::string_view text) {
-  bool plain = !text.empty() &&
-               (std::isalpha(static_cast<unsigned char>(text.front())) || text.front() == '_');
+  bool plain = !text.empty() && (std::isalpha(static_cast<unsigned char>(text.front())) || text.front() == '_');
   for (const char c : text) {
-    const bool ok = std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' ||
-                    c == '.' || c == '/';
+    const bool ok = std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.' || c == '/';
     plain = plain && ok;
   }
   if (plain) {
     std::string lower(text);
     std::transform(lower.begin(), lower.end(), lower.begin(), Lower);
-    static const char* const kReserved[] = {"true", "false", "yes", "no",  "on",
-                                            "off",  "null", "y",   "n",   "nan", "inf"};
+    static const char* const kReserved[] = {"true", "false", "yes", "no", "on", "off", "null", "y", "n", "nan", "inf"};
     for (const char* reserved : kReserved) plain = plain && lower != reserved;
   }
   if (plain) return std::string(text);

@@ -24,8 +24,8 @@ inline constexpr const char* kSetFile = "<--set>";
 struct YamlNode {
   enum class Kind { kNull, kScalar, kMap, kSequence };
   Kind kind{Kind::kNull};
-  std::string scalar{};  /* kScalar: the text. */
-  bool quoted{false};    /* kScalar: quoted or block scalar, i.e. always a string. */
+  std::string scalar{}; /* kScalar: the text. */
+  bool quoted{false};   /* kScalar: quoted or block scalar, i.e. always a string. */
   SourceLocation where{};
   /* kMap: parallel arrays, in document order. */
   std::vector<std::string> keys{};
@@ -49,12 +49,11 @@ struct YamlNode {
 
 /* Parses `text` as YAML; `file` names it in locations. A syntax error or a duplicate key is
    reported to `diagnostics` and makes the function return false. */
-bool ParseYaml(const std::string& text, const std::string& file, Diagnostics* diagnostics,
-               YamlNode* out);
+bool ParseYaml(const std::string& text, const std::string& file, Diagnostics* diagnostics, YamlNode* out);
 
 /* Parses an override value; every node of the result is located at `where`. */
-bool ParseYamlValue(const std::string& text, const SourceLocation& where,
-                    const std::string& key_path, Diagnostics* diagnostics, YamlNode* out);
+bool ParseYamlValue(const std::string& text, const SourceLocation& where, const std::string& key_path,
+                    Diagnostics* diagnostics, YamlNode* out);
 
 /* One step of a key path: a map key, or (index ≥ 0) a sequence index. */
 struct KeyPathStep {
@@ -68,8 +67,7 @@ bool ParseKeyPath(std::string_view path, std::vector<KeyPathStep>* steps, std::s
 /* Sets the node at `key_path` to the YAML `value`, creating absent map keys (and a sequence
    item at index = size) on the way. Keys the schema does not know are not rejected here: the
    conversion reports them, located at "<--set>". Returns false after reporting a problem. */
-bool ApplyOverride(const std::string& key_path, const std::string& value, YamlNode* root,
-                   Diagnostics* diagnostics);
+bool ApplyOverride(const std::string& key_path, const std::string& value, YamlNode* root, Diagnostics* diagnostics);
 
 /* The did-you-mean hint and braced lists (common/text.h). */
 using ::ferro::ClosestMatch;

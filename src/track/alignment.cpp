@@ -18,12 +18,10 @@ constexpr double kMaxSamples = 1.0e6;
 /* 8-point Gauss–Legendre nodes and weights on [−1, 1] (exact for degree 15). The integrand
    (the unit tangent) is analytic between knots, and knots are at most one sample spacing
    apart, so the error is far below round-off for any track curvature (κ·h ≪ 1). */
-constexpr double kGaussX[8] = {-0.9602898564975363, -0.7966664774136267, -0.5255324099163290,
-                               -0.1834346424956498, 0.1834346424956498,  0.5255324099163290,
-                               0.7966664774136267,  0.9602898564975363};
-constexpr double kGaussW[8] = {0.1012285362903763, 0.2223810344533745, 0.3137066458778873,
-                               0.3626837833783620, 0.3626837833783620, 0.3137066458778873,
-                               0.2223810344533745, 0.1012285362903763};
+constexpr double kGaussX[8] = {-0.9602898564975363, -0.7966664774136267, -0.5255324099163290, -0.1834346424956498,
+                               0.1834346424956498,  0.5255324099163290,  0.7966664774136267,  0.9602898564975363};
+constexpr double kGaussW[8] = {0.1012285362903763, 0.2223810344533745, 0.3137066458778873, 0.3626837833783620,
+                               0.3626837833783620, 0.3137066458778873, 0.2223810344533745, 0.1012285362903763};
 
 std::string Mm(double metres) { return fmt::format("{:.6g} mm", metres * 1e3); }
 
@@ -64,8 +62,7 @@ double TransitionIntegral(TransitionShape shape, double xi) {
     case TransitionShape::kLinear: return 0.5 * xi * xi;
     case TransitionShape::kBloss: return xi * xi * xi * (1.0 - 0.5 * xi);
     case TransitionShape::kCosine: return 0.5 * xi - std::sin(kPi * xi) / (2.0 * kPi);
-    case TransitionShape::kSinusoidal:
-      return 0.5 * xi * xi + (std::cos(2.0 * kPi * xi) - 1.0) / (4.0 * kPi * kPi);
+    case TransitionShape::kSinusoidal: return 0.5 * xi * xi + (std::cos(2.0 * kPi * xi) - 1.0) / (4.0 * kPi * kPi);
   }
   return 0.5 * xi * xi;
 }
@@ -93,12 +90,10 @@ bool Alignment::Init(const AlignmentSpec& spec, Diagnostics* diagnostics) {
     diagnostics->Error(w, key, m);
   };
   if (!(spec.rail_distance > 0.0) || !std::isfinite(spec.rail_distance)) {
-    error(spec.where, base + ".rail_distance",
-          fmt::format("expected a number > 0 in m, got {}", spec.rail_distance));
+    error(spec.where, base + ".rail_distance", fmt::format("expected a number > 0 in m, got {}", spec.rail_distance));
   }
   if (!(spec.sample_spacing > 0.0) || !std::isfinite(spec.sample_spacing)) {
-    error(spec.where, base + ".sample_spacing",
-          fmt::format("expected a number > 0 in m, got {}", spec.sample_spacing));
+    error(spec.where, base + ".sample_spacing", fmt::format("expected a number > 0 in m, got {}", spec.sample_spacing));
   }
   if (spec.horizontal.empty()) {
     error(spec.where, base + ".horizontal", "expected at least one horizontal element, got none");
@@ -158,7 +153,8 @@ bool Alignment::Init(const AlignmentSpec& spec, Diagnostics* diagnostics) {
                 fmt::format("the transition does not join the {} element continuously (a curvature jump where "
                             "a transition is required); expected curvature {:.9g} 1/m (radius {}), got {:.9g} "
                             "1/m (radius {}); hint: omit {} to take it from the neighbour",
-                            where_text, neighbour, neighbour == 0.0 ? std::string("0 = straight") : fmt::format("{:.9g} m", 1.0 / neighbour),
+                            where_text, neighbour,
+                            neighbour == 0.0 ? std::string("0 = straight") : fmt::format("{:.9g} m", 1.0 / neighbour),
                             *k, *k == 0.0 ? std::string("0 = straight") : fmt::format("{:.9g} m", 1.0 / *k), end_key));
         }
         *k = neighbour;
@@ -258,8 +254,8 @@ bool Alignment::Init(const AlignmentSpec& spec, Diagnostics* diagnostics) {
   }
 
   // 3. Cant and gauge widening ranges.
-  const auto read_ranges = [&](const std::vector<ProfileRangeSpec>& in, const std::string& key,
-                               const char* what, std::vector<Range>* out) {
+  const auto read_ranges = [&](const std::vector<ProfileRangeSpec>& in, const std::string& key, const char* what,
+                               std::vector<Range>* out) {
     double prev_to = 0.0;
     double prev_value = 0.0;  // 0 before the first range and in gaps
     for (size_t i = 0; i < in.size(); ++i) {
@@ -351,8 +347,8 @@ bool Alignment::Init(const AlignmentSpec& spec, Diagnostics* diagnostics) {
   }
   if (spec.sample_spacing > 0.0 && length_ / spec.sample_spacing > kMaxSamples) {
     error(spec.where, base + ".sample_spacing",
-          fmt::format("too many samples; expected a spacing >= length / 1e6 = {:.6g} m, got {}",
-                      length_ / kMaxSamples, spec.sample_spacing));
+          fmt::format("too many samples; expected a spacing >= length / 1e6 = {:.6g} m, got {}", length_ / kMaxSamples,
+                      spec.sample_spacing));
   }
   if (diagnostics->error_count() > errors_before) return false;
 
@@ -367,8 +363,10 @@ bool Alignment::Init(const AlignmentSpec& spec, Diagnostics* diagnostics) {
   std::vector<double> merged;
   for (double b : breakpoints_)
     if (merged.empty() || b - merged.back() > AlignmentLimits::kStationTolerance) merged.push_back(b);
-  if (merged.size() >= 2 && length_ - merged.back() <= AlignmentLimits::kStationTolerance) merged.back() = length_;
-  else if (merged.back() != length_) merged.push_back(length_);
+  if (merged.size() >= 2 && length_ - merged.back() <= AlignmentLimits::kStationTolerance)
+    merged.back() = length_;
+  else if (merged.back() != length_)
+    merged.push_back(length_);
   breakpoints_ = std::move(merged);
 
   knot_s_.clear();
@@ -395,12 +393,12 @@ bool Alignment::Init(const AlignmentSpec& spec, Diagnostics* diagnostics) {
       const double cant = RangeValue(cant_, sq, false, &slope);
       Heading(sq, false, &curvature);
       if (cant * curvature < 0.0 && std::abs(cant) > 1e-3 && std::abs(curvature) > 1e-6) {
-        diagnostics->Warning(spec.cant[i].where, fmt::format("{}.cant[{}]", base, i),
-                             fmt::format("the cant ({}) raises the inner rail of the {} curve (R = {:.6g} m) at "
-                                         "station {:.6g} m; expected cant_mm > 0 (right rail higher) on a left-hand "
-                                         "curve and < 0 on a right-hand one",
-                                         Mm(cant), curvature > 0.0 ? "left-hand" : "right-hand",
-                                         1.0 / std::abs(curvature), sq));
+        diagnostics->Warning(
+            spec.cant[i].where, fmt::format("{}.cant[{}]", base, i),
+            fmt::format("the cant ({}) raises the inner rail of the {} curve (R = {:.6g} m) at "
+                        "station {:.6g} m; expected cant_mm > 0 (right rail higher) on a left-hand "
+                        "curve and < 0 on a right-hand one",
+                        Mm(cant), curvature > 0.0 ? "left-hand" : "right-hand", 1.0 / std::abs(curvature), sq));
         break;
       }
     }
@@ -520,8 +518,8 @@ AlignmentPoint Alignment::EvaluateSided(double s, bool from_left) const {
   for (int side = 0; side < 2; ++side) {
     const double rel = offset[side] - op;
     out.rail_p_W[side] = out.p_W + op * n0 + rel * n;
-    const Vec3 dp = t + dop * n0 + op * omega.cross(n0) + (doffset[side] - dop) * n +
-                    rel * (dalpha * b + omega.cross(n));
+    const Vec3 dp =
+        t + dop * n0 + op * omega.cross(n0) + (doffset[side] - dop) * n + rel * (dalpha * b + omega.cross(n));
     const Vec3 ti = dp.normalized();
     const Vec3 ni = (n - n.dot(ti) * ti).normalized();
     out.rail_R_WT[side].col(0) = ti;

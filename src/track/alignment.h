@@ -80,11 +80,11 @@ struct VerticalElementSpec {
 
 /// One station range of a profile (cant or gauge widening): constant, or a ramp.
 struct ProfileRangeSpec {
-  double from{0.0};  ///< Station where the range starts, m.
-  double to{0.0};    ///< Station where it ends, m, > from.
-  bool ramp{false};  ///< false: value = start_value over the range.
-  double start_value{0.0};  ///< m (cant in m, widening in m).
-  double end_value{0.0};    ///< m (ramps only).
+  double from{0.0};                                 ///< Station where the range starts, m.
+  double to{0.0};                                   ///< Station where it ends, m, > from.
+  bool ramp{false};                                 ///< false: value = start_value over the range.
+  double start_value{0.0};                          ///< m (cant in m, widening in m).
+  double end_value{0.0};                            ///< m (ramps only).
   TransitionShape shape{TransitionShape::kLinear};  ///< Ramps only.
   SourceLocation where{};
 };
@@ -130,14 +130,14 @@ struct AlignmentLimits {
 /// The centreline and rails at one s (the generator's exact evaluation, used by tests).
 struct AlignmentPoint {
   double s{0.0};
-  Vec3 p_W{Vec3::Zero()};  ///< Centreline (uncanted reference line), m.
-  Mat3 R_WT{Mat3::Identity()};  ///< Track frame with cant: columns t, n, b.
-  double curvature{0.0};   ///< κ = dθ/ds, 1/m.
-  double heading{0.0};     ///< θ, rad.
-  double gradient{0.0};    ///< tan γ.
-  double cant{0.0};        ///< D, m.
-  double widening{0.0};    ///< w, m.
-  Vec3 rail_p_W[2]{Vec3::Zero(), Vec3::Zero()};  ///< Right (0) and left (1) rail axes.
+  Vec3 p_W{Vec3::Zero()};                                 ///< Centreline (uncanted reference line), m.
+  Mat3 R_WT{Mat3::Identity()};                            ///< Track frame with cant: columns t, n, b.
+  double curvature{0.0};                                  ///< κ = dθ/ds, 1/m.
+  double heading{0.0};                                    ///< θ, rad.
+  double gradient{0.0};                                   ///< tan γ.
+  double cant{0.0};                                       ///< D, m.
+  double widening{0.0};                                   ///< w, m.
+  Vec3 rail_p_W[2]{Vec3::Zero(), Vec3::Zero()};           ///< Right (0) and left (1) rail axes.
   Mat3 rail_R_WT[2]{Mat3::Identity(), Mat3::Identity()};  ///< Rail frames (t = dp/ds normalised).
 };
 
@@ -186,13 +186,12 @@ class Alignment {
   std::vector<Range> cant_{};
   std::vector<Range> widening_{};
   std::vector<double> breakpoints_{};
-  std::vector<double> knot_s_{};   // quadrature knots (breakpoints and every sample spacing)
-  std::vector<Vec3> knot_p_W_{};   // centreline positions at the knots
+  std::vector<double> knot_s_{};  // quadrature knots (breakpoints and every sample spacing)
+  std::vector<Vec3> knot_p_W_{};  // centreline positions at the knots
 };
 
 /// Fills `geometry` (both rail tables) from `spec`, with every sample's source location the
 /// alignment's. @returns false after reporting to `diagnostics` if the spec is not usable.
-bool MakeAlignmentTrackGeometry(const AlignmentSpec& spec, TrackGeometrySpec* geometry,
-                                Diagnostics* diagnostics);
+bool MakeAlignmentTrackGeometry(const AlignmentSpec& spec, TrackGeometrySpec* geometry, Diagnostics* diagnostics);
 
 }  // namespace ferro::track

@@ -176,8 +176,7 @@ const char* SpectrumName(IrregularitySpectrum spectrum) {
   return "?";
 }
 
-double IrregularityPsd(IrregularitySpectrum spectrum, int fra_class, IrregularityComponent component,
-                       double omega) {
+double IrregularityPsd(IrregularitySpectrum spectrum, int fra_class, IrregularityComponent component, double omega) {
   const double w2 = omega * omega;
   if (spectrum == IrregularitySpectrum::kFra) {
     const int i = std::clamp(fra_class, 1, 6) - 1;
@@ -185,8 +184,7 @@ double IrregularityPsd(IrregularitySpectrum spectrum, int fra_class, Irregularit
     switch (component) {
       case IrregularityComponent::kVerticalProfile: return kCm2ToM2 * kFraK * kFraAv[i] * c2 / (w2 * (w2 + c2));
       case IrregularityComponent::kAlignment: return kCm2ToM2 * kFraK * kFraAa[i] * c2 / (w2 * (w2 + c2));
-      case IrregularityComponent::kCrossLevel:
-        return kCm2ToM2 * 4.0 * kFraK * kFraAv[i] * c2 / ((w2 + c2) * (w2 + s2));
+      case IrregularityComponent::kCrossLevel: return kCm2ToM2 * 4.0 * kFraK * kFraAv[i] * c2 / ((w2 + c2) * (w2 + s2));
       case IrregularityComponent::kGauge: return kCm2ToM2 * 4.0 * kFraK * kFraAv[i] * s2 / ((w2 + c2) * (w2 + s2));
     }
     return 0.0;
@@ -212,8 +210,8 @@ double IrregularityBandVariance(IrregularitySpectrum spectrum, int fra_class, Ir
     const double w = std::exp(u);
     return f(w) * w;
   };
-  return boost::math::quadrature::gauss_kronrod<double, 31>::integrate(g, std::log(omega_min), std::log(omega_max),
-                                                                        15, 1e-12);
+  return boost::math::quadrature::gauss_kronrod<double, 31>::integrate(g, std::log(omega_min), std::log(omega_max), 15,
+                                                                       1e-12);
 }
 
 bool ValidateSyntheticIrregularity(const SyntheticIrregularitySpec& spec, const std::string& key_path,
@@ -262,8 +260,10 @@ std::vector<double> GenerateIrregularity(const SyntheticIrregularitySpec& spec, 
   const double d_omega = (omega_max - omega_min) / num;
 
   // Each component has its own stream, so adding a component does not change the others.
-  std::mt19937_64 engine(spec.seed ^ (0x9E3779B97F4A7C15ULL * static_cast<std::uint64_t>(ComponentIndex(component) + 1)));
-  std::vector<double> omega(static_cast<size_t>(num)), amplitude(static_cast<size_t>(num)), phase(static_cast<size_t>(num));
+  std::mt19937_64 engine(spec.seed ^
+                         (0x9E3779B97F4A7C15ULL * static_cast<std::uint64_t>(ComponentIndex(component) + 1)));
+  std::vector<double> omega(static_cast<size_t>(num)), amplitude(static_cast<size_t>(num)),
+      phase(static_cast<size_t>(num));
   for (int k = 0; k < num; ++k) {
     const double jitter = Uniform01(engine);  // Uniform inside the bin: no period 2π/ΔΩ, and E[Σ S ΔΩ] = ∫ S.
     const double phi = 2.0 * kPi * Uniform01(engine);
@@ -280,7 +280,8 @@ std::vector<double> GenerateIrregularity(const SyntheticIrregularitySpec& spec, 
   for (int j = 0; j < n; ++j) {
     if (j % kRecurrenceRestart == 0) {
       const double s = s_begin + j * ds;
-      for (size_t k = 0; k < z.size(); ++k) z[k] = std::polar(amplitude[k], std::fmod(omega[k] * s, 2.0 * kPi) + phase[k]);
+      for (size_t k = 0; k < z.size(); ++k)
+        z[k] = std::polar(amplitude[k], std::fmod(omega[k] * s, 2.0 * kPi) + phase[k]);
     }
     double sum = 0.0;
     for (size_t k = 0; k < z.size(); ++k) {
@@ -292,8 +293,8 @@ std::vector<double> GenerateIrregularity(const SyntheticIrregularitySpec& spec, 
   return x;
 }
 
-double IrregularityBandSigma(const SyntheticIrregularitySpec& spec, IrregularityComponent component,
-                             double lambda_min, double lambda_max) {
+double IrregularityBandSigma(const SyntheticIrregularitySpec& spec, IrregularityComponent component, double lambda_min,
+                             double lambda_max) {
   double w0 = 0.0, w1 = 0.0;
   if (!BandOmega(spec, lambda_min, lambda_max, &w0, &w1)) return 0.0;
   return std::abs(spec.scale) * std::sqrt(IrregularityBandVariance(spec.spectrum, spec.fra_class, component, w0, w1));
@@ -360,8 +361,9 @@ IrregularityField IrregularityField::Build(const IrregularitySetSpec& spec, doub
   const int errors_before = diagnostics->error_count();
   const double length = s_end - s_begin;
   if (!(length > 0.0)) {
-    diagnostics->Error(spec.where, "irregularities",
-                       fmt::format("the track has no length; expected s_end > s_begin, got [{}, {}] m", s_begin, s_end));
+    diagnostics->Error(
+        spec.where, "irregularities",
+        fmt::format("the track has no length; expected s_end > s_begin, got [{}, {}] m", s_begin, s_end));
     return field;
   }
   if (!(spec.taper_length >= 0.0) || 2.0 * spec.taper_length > length)

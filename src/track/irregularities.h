@@ -82,8 +82,7 @@ class IrregularityField {
 /// Ω = 2π/λ (rad/m), as defined in docs/geometry.md for each spectrum (its normalisation checked
 /// against the original definitions there). kGauge and kCrossLevel are supported where the
 /// spectrum defines them.
-double IrregularityPsd(IrregularitySpectrum spectrum, int fra_class, IrregularityComponent component,
-                       double omega);
+double IrregularityPsd(IrregularitySpectrum spectrum, int fra_class, IrregularityComponent component, double omega);
 
 /// One realisation of a synthetic irregularity on s = s_begin + k·spacing (k = 0..n−1), m,
 /// multiplied by spec.scale. Sum of cosines (Shinozuka): x(s) = Σ_k a_k cos(Ω_k s + φ_k) with
@@ -93,8 +92,8 @@ double IrregularityPsd(IrregularitySpectrum spectrum, int fra_class, Irregularit
 /// The same seed gives the same values at the same s whatever s_begin is, as long as N is the
 /// same (N depends on n·spacing when spec.num_frequencies = 0).
 /// @pre the spec is valid (ValidateSyntheticIrregularity), n ≥ 1.
-std::vector<double> GenerateIrregularity(const SyntheticIrregularitySpec& spec,
-                                         IrregularityComponent component, double s_begin, int n);
+std::vector<double> GenerateIrregularity(const SyntheticIrregularitySpec& spec, IrregularityComponent component,
+                                         double s_begin, int n);
 
 /// Checks a synthetic spec (class 1..6, components, band, spacing); problems go to
 /// `diagnostics` at spec.where under `key_path`. @returns true if valid.
@@ -103,8 +102,8 @@ bool ValidateSyntheticIrregularity(const SyntheticIrregularitySpec& spec, const 
 
 /// ∫ S(Ω) dΩ over [omega_min, omega_max] (adaptive Gauss–Kronrod), m²: the variance of a
 /// realisation band-limited to that band.
-double IrregularityBandVariance(IrregularitySpectrum spectrum, int fra_class,
-                                IrregularityComponent component, double omega_min, double omega_max);
+double IrregularityBandVariance(IrregularitySpectrum spectrum, int fra_class, IrregularityComponent component,
+                                double omega_min, double omega_max);
 
 /// EN 13848-1 wavelength bands of the longitudinal level and alignment, m: D1 3–25 m, D2 25–70 m.
 constexpr double kBandD1Min = 3.0, kBandD1Max = 25.0;
@@ -113,8 +112,8 @@ constexpr double kBandD2Min = 25.0, kBandD2Max = 70.0;
 /// Standard deviation of the synthetic irregularity `spec` (scale included) in the wavelength
 /// band [lambda_min, lambda_max] ∩ [spec.wavelength_min, spec.wavelength_max], m: the square root
 /// of scale²·IrregularityBandVariance over that band (0 if the bands do not overlap).
-double IrregularityBandSigma(const SyntheticIrregularitySpec& spec, IrregularityComponent component,
-                             double lambda_min, double lambda_max);
+double IrregularityBandSigma(const SyntheticIrregularitySpec& spec, IrregularityComponent component, double lambda_min,
+                             double lambda_max);
 
 /// Standard deviation of the record x (uniform spacing ds, m) band-passed to wavelengths in
 /// [lambda_min, lambda_max], m: the DFT of x zero-padded to a length with factors 2, 3, 5 only,

@@ -24,33 +24,33 @@ enum class IrregularityComponent { kVerticalProfile, kAlignment, kCrossLevel, kG
 /// converted to m from the unit stated in the file.
 struct MeasuredIrregularitySpec {
   IrregularityComponent component{IrregularityComponent::kVerticalProfile};
-  std::string file{};          ///< As given in the model file (resolved against it).
-  double s_offset{0.0};        ///< Added to the file's distances to give the track's s, m.
-  double scale{1.0};           ///< Multiplies the values (e.g. to study amplitude), dimensionless.
-  std::vector<double> s{};     ///< m, strictly increasing (filled by io/ from the file).
-  std::vector<double> value{}; ///< m.
+  std::string file{};           ///< As given in the model file (resolved against it).
+  double s_offset{0.0};         ///< Added to the file's distances to give the track's s, m.
+  double scale{1.0};            ///< Multiplies the values (e.g. to study amplitude), dimensionless.
+  std::vector<double> s{};      ///< m, strictly increasing (filled by io/ from the file).
+  std::vector<double> value{};  ///< m.
   SourceLocation where{};
 };
 
 /// The one-sided spectral densities we can synthesise from [Hamid et al. 1983; ORE B176 1989]
 /// (docs/references.md; the definitions and normalisation are documented in docs/geometry.md §3).
 enum class IrregularitySpectrum {
-  kFra,       ///< FRA (US Federal Railroad Administration) classes 1–6.
-  kDbLow,     ///< German/ERRI B176 "low disturbance" (ORE B176 / DB low).
-  kDbHigh,    ///< German/ERRI B176 "high disturbance".
+  kFra,     ///< FRA (US Federal Railroad Administration) classes 1–6.
+  kDbLow,   ///< German/ERRI B176 "low disturbance" (ORE B176 / DB low).
+  kDbHigh,  ///< German/ERRI B176 "high disturbance".
 };
 
 /// A synthetic irregularity: one realisation of a stationary Gaussian process with the given
 /// spectral density, band-limited to [wavelength_min, wavelength_max], reproducible by seed.
 struct SyntheticIrregularitySpec {
   IrregularitySpectrum spectrum{IrregularitySpectrum::kFra};
-  int fra_class{6};                 ///< 1..6 (kFra only).
+  int fra_class{6};                                 ///< 1..6 (kFra only).
   std::vector<IrregularityComponent> components{};  ///< At least one.
-  double wavelength_min{1.0};       ///< m, > 0.
-  double wavelength_max{120.0};     ///< m, > wavelength_min.
+  double wavelength_min{1.0};                       ///< m, > 0.
+  double wavelength_max{120.0};                     ///< m, > wavelength_min.
   std::uint64_t seed{1};
-  double sample_spacing{0.25};      ///< Spacing of the generated samples, m, > 0 and ≤ wavelength_min/4.
-  double scale{1.0};                ///< Multiplies the generated values.
+  double sample_spacing{0.25};  ///< Spacing of the generated samples, m, > 0 and ≤ wavelength_min/4.
+  double scale{1.0};            ///< Multiplies the generated values.
   /// Target standard deviation of the vertical profile in the EN 13848-1 band D1 (3–25 m ∩ the
   /// band above), m; 0 = none. Model-file key `sigma_D1_mm`: io/ then sets `scale` so that the
   /// spectral σ_D1 of the vertical profile equals it (the same scale multiplies every listed

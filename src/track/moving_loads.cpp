@@ -28,9 +28,10 @@ MovingLoadSet::MovingLoadSet(const TrackModel& model, std::vector<MovingLoadSpec
     : model_(&model), loads_(std::move(loads)), speed_(speed) {
   for (const MovingLoadSpec& l : loads_) {
     if (!(l.s0 >= 0.0 && l.s0 <= model.length())) {
-      throw InputError(fmt::format("{}:{}:{}: error: moving load '{}': s0 outside the track; expected a "
-                                   "number in [0, {}] m, got {}",
-                                   l.where.file, l.where.line, l.where.column, l.name, model.length(), l.s0));
+      throw InputError(
+          fmt::format("{}:{}:{}: error: moving load '{}': s0 outside the track; expected a "
+                      "number in [0, {}] m, got {}",
+                      l.where.file, l.where.line, l.where.column, l.name, model.length(), l.s0));
     }
   }
 }

@@ -94,8 +94,8 @@ StaticSolution SolveStatic(const TrackModel& model) {
       const auto role = model.mesh().node_role[static_cast<size_t>(node)];
       const Vec3& p = model.mesh().node_p_W[static_cast<size_t>(node)];
       const char* roles[4] = {"rail_right", "rail_left", "sleeper", "other"};
-      where = fmt::format("node {} ({}) at ({:.3f}, {:.3f}, {:.3f}) m, DOF {}", node,
-                          roles[static_cast<int>(role)], p.x(), p.y(), p.z(), kDofNames[col % 6]);
+      where = fmt::format("node {} ({}) at ({:.3f}, {:.3f}, {:.3f}) m, DOF {}", node, roles[static_cast<int>(role)],
+                          p.x(), p.y(), p.z(), kDofNames[col % 6]);
       if (!spec.track_types.empty()) {
         const TrackTypeSpec& type = spec.track_types.front();
         if (role == fem::NodeRole::kSleeper && spec.foundation_types.count(type.foundation) > 0) {

@@ -28,9 +28,9 @@ struct ExtremeDisplacement {
 
 /// Wall-clock time of each phase, seconds.
 struct StaticTimings {
-  double build{0.0};       ///< Mesh and assembly (TrackModel::Build), filled by the caller.
+  double build{0.0};  ///< Mesh and assembly (TrackModel::Build), filled by the caller.
   double load_vector{0.0};
-  double analyse{0.0};     ///< Symbolic analysis (ordering, pattern).
+  double analyse{0.0};  ///< Symbolic analysis (ordering, pattern).
   double factorise{0.0};
   double solve{0.0};
 };
@@ -45,8 +45,8 @@ struct StaticResponse {
 };
 
 struct StaticSolution {
-  VecX u{};          ///< (n_dof) nodal displacements in W.
-  VecX f{};          ///< (n_dof) the load vector used.
+  VecX u{};  ///< (n_dof) nodal displacements in W.
+  VecX f{};  ///< (n_dof) the load vector used.
   // The response to everything in f (loads, and gravity when included).
   std::vector<LoadedPointResult> loaded_points{};
   ExtremeDisplacement max_down_rail_right{};

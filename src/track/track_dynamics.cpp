@@ -70,14 +70,12 @@ SchemeCoefficients CalcSchemeCoefficients(const IntegratorSpec& spec) {
 void NewmarkIntegrator::Initialize(const SparseMat& M, const SparseMat& D, const SparseMat& K,
                                    const VecX& constant_force, const IntegratorSpec& spec) {
   FERRO_THROW_UNLESS(M.rows() == M.cols() && M.rows() > 0, "M must be square and non-empty");
-  FERRO_THROW_UNLESS(SamePattern(M, K) && SamePattern(D, K),
-                     "M, D and K must have the same size and sparsity pattern");
+  FERRO_THROW_UNLESS(SamePattern(M, K) && SamePattern(D, K), "M, D and K must have the same size and sparsity pattern");
   FERRO_THROW_UNLESS(constant_force.size() == K.rows(),
                      fmt::format("constant force: expected dim {}, got {}", K.rows(), constant_force.size()));
   FERRO_THROW_UNLESS(spec.max_iterations >= 1,
                      fmt::format("max_iterations: expected >= 1, got {}", spec.max_iterations));
-  FERRO_THROW_UNLESS(spec.tol_displacement > 0.0 && spec.tol_velocity > 0.0,
-                     "tolerances eps_d and eps_v must be > 0");
+  FERRO_THROW_UNLESS(spec.tol_displacement > 0.0 && spec.tol_velocity > 0.0, "tolerances eps_d and eps_v must be > 0");
   coef_ = CalcSchemeCoefficients(spec);
   spec_ = spec;
   n_ = static_cast<int>(K.rows());
@@ -89,8 +87,7 @@ void NewmarkIntegrator::Initialize(const SparseMat& M, const SparseMat& D, const
   K_.makeCompressed();
   K_eff_ = K_;
   f_const_ = constant_force;
-  for (VecX* v : {&u_tilde_, &v_tilde_, &x_u_, &x_v_, &r0_, &rhs_, &a_new_, &u_est_, &v_est_, &f_ext_,
-                  &f_prev_, &tmp_})
+  for (VecX* v : {&u_tilde_, &v_tilde_, &x_u_, &x_v_, &r0_, &rhs_, &a_new_, &u_est_, &v_est_, &f_ext_, &f_prev_, &tmp_})
     v->setZero(n_);
   state_.t = 0.0;
   state_.step = 0;
@@ -117,15 +114,14 @@ void NewmarkIntegrator::SetTimeStep(double dt) {
   // vectorD() returns a copy: keep 1/D in the workspace for the allocation-free solve.
   inv_d_ = ldlt_.vectorD().cwiseInverse();
   if (ldlt_.info() != Eigen::Success || (ldlt_.vectorD().array() <= 0.0).any()) {
-    throw NumericalError(fmt::format(
-        "the effective matrix M + γΔt D + βΔt² K is not positive definite (Δt = {} s); "
-        "check that the mass and stiffness are >= 0 and that every DOF carries mass",
-        dt));
+    throw NumericalError(
+        fmt::format("the effective matrix M + γΔt D + βΔt² K is not positive definite (Δt = {} s); "
+                    "check that the mass and stiffness are >= 0 and that every DOF carries mass",
+                    dt));
   }
 }
 
-void NewmarkIntegrator::SetState(double t, const VecX& u, const VecX& u_dot, const VecX& u_ddot,
-                                 const VecX& f_ext) {
+void NewmarkIntegrator::SetState(double t, const VecX& u, const VecX& u_dot, const VecX& u_ddot, const VecX& f_ext) {
   FERRO_THROW_UNLESS(u.size() == n_ && u_dot.size() == n_ && u_ddot.size() == n_ && f_ext.size() == n_,
                      fmt::format("state: expected vectors of dim {}", n_));
   state_.t = t;
@@ -136,8 +132,9 @@ void NewmarkIntegrator::SetState(double t, const VecX& u, const VecX& u_dot, con
 }
 
 void NewmarkIntegrator::RestoreState(const DynamicState& state) {
-  FERRO_THROW_UNLESS(state.u.size() == n_ && state.u_dot.size() == n_ && state.u_ddot.size() == n_ && state.f.size() == n_,
-                     fmt::format("restored state: expected vectors of dim {}", n_));
+  FERRO_THROW_UNLESS(
+      state.u.size() == n_ && state.u_dot.size() == n_ && state.u_ddot.size() == n_ && state.f.size() == n_,
+      fmt::format("restored state: expected vectors of dim {}", n_));
   state_ = state;
 }
 
@@ -150,11 +147,10 @@ void NewmarkIntegrator::SetStaticState(double t, const ExternalForceFn& f_ext, b
   fem::SparseCholesky chol;
   chol.Analyse(K_);
   if (!chol.Factorise(K_)) {
-    throw NumericalError(fmt::format("static initial state: K is singular or not positive definite{}; "
-                                     "the track is a mechanism (check pads and foundations)",
-                                     chol.failed_column() >= 0
-                                         ? " at " + fem::DofName(chol.failed_column())
-                                         : std::string()));
+    throw NumericalError(
+        fmt::format("static initial state: K is singular or not positive definite{}; "
+                    "the track is a mechanism (check pads and foundations)",
+                    chol.failed_column() >= 0 ? " at " + fem::DofName(chol.failed_column()) : std::string()));
   }
   VecX u(n_);
   chol.Solve(f_static, &u);
@@ -271,19 +267,19 @@ StepReport NewmarkIntegrator::Step(const ExternalForceFn& f_ext) {
           worst = i;
           break;
         }
-      throw NumericalError(fmt::format(
-          "t = {:.6f} s (step {}): non-finite track displacement or velocity in track FE; first at {}; "
-          "check the external (contact) forces and try a smaller time_step",
-          t_np1, state_.step + 1, fem::DofName(worst)));
+      throw NumericalError(
+          fmt::format("t = {:.6f} s (step {}): non-finite track displacement or velocity in track FE; first at {}; "
+                      "check the external (contact) forces and try a smaller time_step",
+                      t_np1, state_.step + 1, fem::DofName(worst)));
     }
     const bool u_bad = report.change_u >= spec_.tol_displacement;
     worst = WorstIndex(u_bad ? x_u_ : x_v_, &worst_value);
-    throw NumericalError(fmt::format(
-        "t = {:.6f} s (step {}): predictor-corrector iterations did not converge in {} iterations "
-        "(max |du| = {:.3e} m vs eps_d = {:.3e}, max |du_dot| = {:.3e} m/s vs eps_v = {:.3e}) in track FE; "
-        "worst DOF {}; try a smaller time_step, larger tolerances or more max_iterations",
-        t_np1, state_.step + 1, spec_.max_iterations, report.change_u, spec_.tol_displacement,
-        report.change_u_dot, spec_.tol_velocity, fem::DofName(worst)));
+    throw NumericalError(
+        fmt::format("t = {:.6f} s (step {}): predictor-corrector iterations did not converge in {} iterations "
+                    "(max |du| = {:.3e} m vs eps_d = {:.3e}, max |du_dot| = {:.3e} m/s vs eps_v = {:.3e}) in track FE; "
+                    "worst DOF {}; try a smaller time_step, larger tolerances or more max_iterations",
+                    t_np1, state_.step + 1, spec_.max_iterations, report.change_u, spec_.tol_displacement,
+                    report.change_u_dot, spec_.tol_velocity, fem::DofName(worst)));
   }
   // Accept: ü_{n+1} from eq. (6) inverted (the last solve's ü).
   state_.u_ddot = a_new_;
@@ -313,8 +309,6 @@ StepReport TrackDynamics::Step(const ExternalForceFn& contact) {
   return r;
 }
 
-long TrackDynamics::num_steps() const {
-  return std::max(1L, std::lround(spec_.duration / spec_.integrator.time_step));
-}
+long TrackDynamics::num_steps() const { return std::max(1L, std::lround(spec_.duration / spec_.integrator.time_step)); }
 
 }  // namespace ferro::track

@@ -62,9 +62,9 @@ struct DynamicState {
 
 /// Report of one step.
 struct StepReport {
-  int iterations{0};      ///< Predictor–corrector iterations (≥ 2 unless max_iterations = 1).
-  int solves{0};          ///< Solves of eq. 3 (≤ iterations).
-  double change_u{0.0};   ///< Last max|Δu| between iterations, m.
+  int iterations{0};     ///< Predictor–corrector iterations (≥ 2 unless max_iterations = 1).
+  int solves{0};         ///< Solves of eq. 3 (≤ iterations).
+  double change_u{0.0};  ///< Last max|Δu| between iterations, m.
   double change_u_dot{0.0};
 };
 

@@ -14,7 +14,7 @@
 namespace ferro::track {
 namespace {
 
-constexpr double kSTolerance = 1e-9;          // m: arc lengths closer than this are one node.
+constexpr double kSTolerance = 1e-9;           // m: arc lengths closer than this are one node.
 constexpr double kSleeperFitTolerance = 1e-3;  // m: A must equal B + d + C within a millimetre.
 
 fem::BeamSection ToSection(const BeamSectionSpec& spec, const std::string& name) {
@@ -125,12 +125,19 @@ std::optional<TrackModel> TrackModel::Build(const TrackSpec& spec, Diagnostics* 
     const TrackTypeSpec& t = spec.track_types[i];
     const std::string key = fmt::format("track_types[{}]", i);
     ResolvedType r{&t, nullptr, nullptr, nullptr, nullptr, s0};
-    if (auto it = spec.rail_types.find(t.rail); it != spec.rail_types.end()) r.rail = &it->second;
-    else diagnostics->Error(t.where, key + ".rail", fmt::format("rail data type '{}' is not defined", t.rail));
-    if (auto it = spec.sleeper_types.find(t.sleepers); it != spec.sleeper_types.end()) r.sleepers = &it->second;
-    else diagnostics->Error(t.where, key + ".sleepers", fmt::format("sleepers data type '{}' is not defined", t.sleepers));
-    if (auto it = spec.foundation_types.find(t.foundation); it != spec.foundation_types.end()) r.foundation = &it->second;
-    else diagnostics->Error(t.where, key + ".foundation", fmt::format("foundations data type '{}' is not defined", t.foundation));
+    if (auto it = spec.rail_types.find(t.rail); it != spec.rail_types.end())
+      r.rail = &it->second;
+    else
+      diagnostics->Error(t.where, key + ".rail", fmt::format("rail data type '{}' is not defined", t.rail));
+    if (auto it = spec.sleeper_types.find(t.sleepers); it != spec.sleeper_types.end())
+      r.sleepers = &it->second;
+    else
+      diagnostics->Error(t.where, key + ".sleepers", fmt::format("sleepers data type '{}' is not defined", t.sleepers));
+    if (auto it = spec.foundation_types.find(t.foundation); it != spec.foundation_types.end())
+      r.foundation = &it->second;
+    else
+      diagnostics->Error(t.where, key + ".foundation",
+                         fmt::format("foundations data type '{}' is not defined", t.foundation));
     if (r.sleepers != nullptr) {
       if (auto it = spec.sleeper_geometries.find(r.sleepers->geometry); it != spec.sleeper_geometries.end())
         r.geometry = &it->second;
@@ -143,8 +150,9 @@ std::optional<TrackModel> TrackModel::Build(const TrackSpec& spec, Diagnostics* 
       }
     }
     if (t.length <= 0.0 || t.refinement_level < 1) {
-      diagnostics->Error(t.where, key, fmt::format("expected length > 0 and refinement_level >= 1, got {} m and {}",
-                                                   t.length, t.refinement_level));
+      diagnostics->Error(
+          t.where, key,
+          fmt::format("expected length > 0 and refinement_level >= 1, got {} m and {}", t.length, t.refinement_level));
     }
     types.push_back(r);
     s0 += t.length;
@@ -152,9 +160,10 @@ std::optional<TrackModel> TrackModel::Build(const TrackSpec& spec, Diagnostics* 
   model.length_ = s0;
   const double s_geometry_end = std::min(curve_right.s_end(), curve_left.s_end());
   if (model.length_ > s_geometry_end + 1e-6 || std::max(curve_right.s_begin(), curve_left.s_begin()) > 1e-6) {
-    diagnostics->Error(spec.geometry.where, "geometry",
-                       fmt::format("the rail geometry covers s = {} .. {} m, but the track types need 0 .. {} m",
-                                   std::max(curve_right.s_begin(), curve_left.s_begin()), s_geometry_end, model.length_));
+    diagnostics->Error(
+        spec.geometry.where, "geometry",
+        fmt::format("the rail geometry covers s = {} .. {} m, but the track types need 0 .. {} m",
+                    std::max(curve_right.s_begin(), curve_left.s_begin()), s_geometry_end, model.length_));
   }
   if (diagnostics->error_count() > errors_before) return std::nullopt;
 
@@ -393,8 +402,10 @@ std::optional<TrackModel> TrackModel::Build(const TrackSpec& spec, Diagnostics* 
     bool sleeper_floats = false;
     for (int n = 0; n < mesh.num_nodes(); ++n) {
       if (sets.Find(n) == sets.Find(ground)) continue;
-      if (mesh.node_role[static_cast<size_t>(n)] == fem::NodeRole::kSleeper) sleeper_floats = true;
-      else rail_floats = true;
+      if (mesh.node_role[static_cast<size_t>(n)] == fem::NodeRole::kSleeper)
+        sleeper_floats = true;
+      else
+        rail_floats = true;
     }
     if (sleeper_floats) {
       const FoundationTypeSpec& f = *types.front().foundation;

@@ -39,12 +39,12 @@ struct RailPoint {
 
 /// One sleeper of the mesh.
 struct SleeperInfo {
-  double s{0.0};                          ///< Arc length along the track, m.
-  std::vector<fem::NodeIndex> nodes{};    ///< From start to end.
-  fem::NodeIndex seat_right{};            ///< Node under the right rail.
-  fem::NodeIndex seat_left{};             ///< Node under the left rail.
-  fem::NodeIndex rail_right{};            ///< Rail node above the right seat.
-  fem::NodeIndex rail_left{};             ///< Rail node above the left seat.
+  double s{0.0};                        ///< Arc length along the track, m.
+  std::vector<fem::NodeIndex> nodes{};  ///< From start to end.
+  fem::NodeIndex seat_right{};          ///< Node under the right rail.
+  fem::NodeIndex seat_left{};           ///< Node under the left rail.
+  fem::NodeIndex rail_right{};          ///< Rail node above the right seat.
+  fem::NodeIndex rail_left{};           ///< Rail node above the left seat.
 };
 
 /// The element groups of a track mesh (fem::Mesh::group_names holds their names).
@@ -88,8 +88,7 @@ class TrackModel {
 
   /// Adds the consistent nodal forces of a point force and moment at a rail point, given in
   /// the track frame there, to `F` (dim n_dof).
-  void AddPointLoad(const RailPoint& point, const Vec3& force_T, const Vec3& moment_T,
-                    VecX* F) const;
+  void AddPointLoad(const RailPoint& point, const Vec3& force_T, const Vec3& moment_T, VecX* F) const;
 
   /// The six displacements (ux, uy, uz, θx, θy, θz in W) of the rail's beam axis at a rail
   /// point, interpolated with the beam shape functions from the global displacements `u`.

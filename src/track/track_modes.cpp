@@ -28,9 +28,10 @@ class ShiftInvertOp {
     SparseMat A = K_ - sigma * M_;
     ldlt_.compute(A);
     if (ldlt_.info() != Eigen::Success)
-      throw NumericalError(fmt::format("modes: K − σM cannot be factorised at σ = {} (rad/s)²; "
-                                       "if σ = 0 the track is a mechanism; else move the shift",
-                                       sigma));
+      throw NumericalError(
+          fmt::format("modes: K − σM cannot be factorised at σ = {} (rad/s)²; "
+                      "if σ = 0 the track is a mechanism; else move the shift",
+                      sigma));
   }
   void perform_op(const double* x_in, double* y_out) const {
     Eigen::Map<const VecX> x(x_in, K_.rows());
@@ -63,10 +64,11 @@ ModalResult CalcModes(const SparseMat& K, const SparseMat& M, int num_modes, dou
   Spectra::SymGEigsShiftSolver<ShiftInvertOp, Spectra::SparseSymMatProd<double>, Spectra::GEigsMode::ShiftInvert>
       solver(op, bop, num_modes, ncv, sigma);
   solver.init();
-  const Eigen::Index nconv = solver.compute(Spectra::SortRule::LargestMagn, 1000, 1e-10, Spectra::SortRule::SmallestAlge);
+  const Eigen::Index nconv =
+      solver.compute(Spectra::SortRule::LargestMagn, 1000, 1e-10, Spectra::SortRule::SmallestAlge);
   if (solver.info() != Spectra::CompInfo::Successful || nconv < num_modes) {
-    throw NumericalError(fmt::format("modes: Lanczos converged {} of {} eigenpairs; try fewer modes or a shift",
-                                     nconv, num_modes));
+    throw NumericalError(
+        fmt::format("modes: Lanczos converged {} of {} eigenpairs; try fewer modes or a shift", nconv, num_modes));
   }
   ModalResult r;
   const VecX lambda = solver.eigenvalues();

@@ -43,9 +43,9 @@ ModalResult CalcModes(const SparseMat& K, const SparseMat& M, int num_modes, dou
 /// A mode's character: the shares of its kinetic energy φᵀMφ by part of the track (rails,
 /// sleepers) and kind of motion (ux, uy, uz, rotations).
 struct ModeCharacter {
-  double rail_vertical{0.0};    ///< Share of ½φᵀMφ in rail uz (0..1).
-  double rail_lateral{0.0};     ///< Share in rail uy.
-  double sleeper_vertical{0.0}; ///< Share in sleeper uz.
+  double rail_vertical{0.0};     ///< Share of ½φᵀMφ in rail uz (0..1).
+  double rail_lateral{0.0};      ///< Share in rail uy.
+  double sleeper_vertical{0.0};  ///< Share in sleeper uz.
   /// The dominant share: "<rail|sleeper> <longitudinal|lateral|vertical|rotation>", with
   /// " (mixed)" when it is below one half.
   std::string label{};
@@ -54,9 +54,9 @@ ModeCharacter ClassifyMode(const TrackModel& model, const VecX& shape);
 
 /// Point receptance at one rail point.
 struct ReceptanceCurve {
-  std::string name{};           ///< "above_sleeper" or "mid_span".
-  double s{0.0};                ///< m.
-  int direction{2};             ///< 1 = lateral (uy), 2 = vertical (uz).
+  std::string name{};               ///< "above_sleeper" or "mid_span".
+  double s{0.0};                    ///< m.
+  int direction{2};                 ///< 1 = lateral (uy), 2 = vertical (uz).
   std::vector<double> magnitude{};  ///< |H| in m/N at each frequency.
   std::vector<double> phase_deg{};  ///< arg H in degrees.
 };

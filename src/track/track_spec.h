@@ -36,14 +36,14 @@ struct RayleighSpec {
 /// beam axis), `I_lateral` the paper's "Izz, xy plane" (bending in the track plane), and
 /// `J_torsion` the paper's "Ixx, yz plane" (Saint-Venant torsion constant).
 struct BeamSectionSpec {
-  double E{0.0};           ///< Young's modulus in Pa, > 0.
-  double nu{0.0};          ///< Poisson's ratio, in [0, 0.5).
-  double G{0.0};           ///< Shear (torsion) modulus in Pa, > 0.
-  double A{0.0};           ///< Cross-section area in m², > 0.
-  double I_vertical{0.0};  ///< Second moment for vertical bending in m⁴, > 0.
-  double I_lateral{0.0};   ///< Second moment for lateral bending in m⁴, > 0.
-  double J_torsion{0.0};   ///< Torsion constant in m⁴, > 0.
-  double density{0.0};     ///< Mass density in kg/m³, ≥ 0.
+  double E{0.0};            ///< Young's modulus in Pa, > 0.
+  double nu{0.0};           ///< Poisson's ratio, in [0, 0.5).
+  double G{0.0};            ///< Shear (torsion) modulus in Pa, > 0.
+  double A{0.0};            ///< Cross-section area in m², > 0.
+  double I_vertical{0.0};   ///< Second moment for vertical bending in m⁴, > 0.
+  double I_lateral{0.0};    ///< Second moment for lateral bending in m⁴, > 0.
+  double J_torsion{0.0};    ///< Torsion constant in m⁴, > 0.
+  double density{0.0};      ///< Mass density in kg/m³, ≥ 0.
   RayleighSpec rayleigh{};  ///< Per-element-type damping (used when damping.mode = per_element_type).
   SourceLocation where{};
 };
@@ -117,7 +117,7 @@ struct FoundationTypeSpec {
 /// A track type (Tables 2–3): a stretch of track of one construction.
 struct TrackTypeSpec {
   std::string name{};
-  double length{0.0};        ///< m, > 0.
+  double length{0.0};  ///< m, > 0.
   /// Refinement level r ≥ 1: every rail element of the base mesh (spacing / (n + 1)) is split
   /// into r elements. Sleeper meshes are set by SleeperGeometrySpec, not by r.
   int refinement_level{1};
@@ -172,9 +172,9 @@ enum class RailSide { kRight, kLeft };
 struct StaticLoadSpec {
   std::string name{};
   RailSide rail{RailSide::kLeft};
-  double s{0.0};                   ///< Track arc length s in m (the s of the rail tables).
-  Vec3 force_T{Vec3::Zero()};      ///< N, in the track frame at s (x along, y left, z up).
-  Vec3 moment_T{Vec3::Zero()};     ///< N·m, in the track frame at s.
+  double s{0.0};                ///< Track arc length s in m (the s of the rail tables).
+  Vec3 force_T{Vec3::Zero()};   ///< N, in the track frame at s (x along, y left, z up).
+  Vec3 moment_T{Vec3::Zero()};  ///< N·m, in the track frame at s.
   SourceLocation where{};
 };
 
@@ -198,8 +198,8 @@ struct DampingSpec {
 
 /// Constants and output parameters (Table 8).
 struct ConstantsSpec {
-  double gravity{9.81};                   ///< m/s², ≥ 0, acting along −z of the world frame.
-  double deformation_scale_factor{100.0}; ///< For deformed-shape plots and VTK, > 0.
+  double gravity{9.81};                    ///< m/s², ≥ 0, acting along −z of the world frame.
+  double deformation_scale_factor{100.0};  ///< For deformed-shape plots and VTK, > 0.
   SourceLocation where{};
 };
 
@@ -208,7 +208,6 @@ struct StaticAnalysisSpec {
   bool include_gravity{true};  ///< Add the self-weight of rails and sleepers.
   SourceLocation where{};
 };
-
 
 // ---------------------------------------------------------------------------------------------
 // Track dynamics: time integration, moving loads, outputs, modes and receptance.
@@ -229,14 +228,14 @@ enum class IntegrationScheme {
 /// Time-integration settings (model file `dynamic_analysis.integrator`).
 struct IntegratorSpec {
   IntegrationScheme scheme{IntegrationScheme::kNewmark};  ///< "newmark", "hht", "generalized_alpha".
-  double time_step{1.0e-4};       ///< Δt in s, > 0.
-  double beta{0.25};              ///< Newmark β, in (0, 1/2] (scheme newmark only).
-  double gamma{0.5};              ///< Newmark γ, in [1/2, 1] (scheme newmark only).
-  double hht_alpha{-0.05};        ///< HHT α, in [−1/3, 0] (scheme hht only).
-  double rho_infinity{0.8};       ///< ρ∞ in [0, 1] (scheme generalized_alpha only).
-  double tol_displacement{1.0e-9};  ///< ε_d in m, > 0: max |Δu| between two iterations.
-  double tol_velocity{1.0e-6};      ///< ε_v in m/s, > 0: max |Δu̇| between two iterations.
-  int max_iterations{20};           ///< ≥ 2 (the first iteration is always checked by a second).
+  double time_step{1.0e-4};                               ///< Δt in s, > 0.
+  double beta{0.25};                                      ///< Newmark β, in (0, 1/2] (scheme newmark only).
+  double gamma{0.5};                                      ///< Newmark γ, in [1/2, 1] (scheme newmark only).
+  double hht_alpha{-0.05};                                ///< HHT α, in [−1/3, 0] (scheme hht only).
+  double rho_infinity{0.8};                               ///< ρ∞ in [0, 1] (scheme generalized_alpha only).
+  double tol_displacement{1.0e-9};                        ///< ε_d in m, > 0: max |Δu| between two iterations.
+  double tol_velocity{1.0e-6};                            ///< ε_v in m/s, > 0: max |Δu̇| between two iterations.
+  int max_iterations{20};  ///< ≥ 2 (the first iteration is always checked by a second).
   SourceLocation where{};
 };
 
@@ -245,8 +244,8 @@ struct IntegratorSpec {
 struct MovingLoadSpec {
   std::string name{};
   RailSide rail{RailSide::kLeft};
-  double s0{0.0};               ///< Arc length at t = 0 in m, in [0, track length].
-  Vec3 force_T{Vec3::Zero()};   ///< N, in the track frame at s (x along, y left, z up).
+  double s0{0.0};              ///< Arc length at t = 0 in m, in [0, track length].
+  Vec3 force_T{Vec3::Zero()};  ///< N, in the track frame at s (x along, y left, z up).
   SourceLocation where{};
 };
 
@@ -283,37 +282,37 @@ enum class MassMatrixChoice {
 
 /// The `dynamic_analysis:` section of the model file.
 struct DynamicAnalysisSpec {
-  bool present{false};            ///< The section was given.
+  bool present{false};  ///< The section was given.
   IntegratorSpec integrator{};
-  double duration{0.1};           ///< Simulated time T in s, > 0 (steps = round(T/Δt)).
-  bool include_gravity{true};     ///< Self-weight of rails and sleepers in f.
+  double duration{0.1};        ///< Simulated time T in s, > 0 (steps = round(T/Δt)).
+  bool include_gravity{true};  ///< Self-weight of rails and sleepers in f.
   InitialState initial_state{InitialState::kStaticGravityAndLoads};
   MassMatrixChoice mass_matrix{MassMatrixChoice::kConsistent};  ///< "consistent" | "lumped".
-  double speed{25.0};             ///< Speed v of all moving loads in m/s (file: speed_kmh), any sign.
+  double speed{25.0};  ///< Speed v of all moving loads in m/s (file: speed_kmh), any sign.
   std::vector<MovingLoadSpec> moving_loads{};
   std::vector<RailOutputPointSpec> output_points{};
   std::vector<SleeperOutputSpec> output_sleepers{};
-  int output_every{1};            ///< Write the CSV every n steps, ≥ 1.
-  int vtk_every{0};               ///< Write a VTK frame every n steps (0: none), ≥ 0.
+  int output_every{1};  ///< Write the CSV every n steps, ≥ 1.
+  int vtk_every{0};     ///< Write a VTK frame every n steps (0: none), ≥ 0.
   SourceLocation where{};
 };
 
 /// The `modes:` section: lowest eigenpairs of K φ = ω² M φ.
 struct ModalAnalysisSpec {
-  bool present{false};           ///< The section was given.
-  int num_modes{20};             ///< N ≥ 1 (and < n_dof).
-  double shift_hz{0.0};          ///< Shift σ in Hz (eigenvalues nearest (2πσ)² are found), ≥ 0.
-  int vtk_modes{6};              ///< Mode shapes written as VTK files, ≥ 0.
+  bool present{false};   ///< The section was given.
+  int num_modes{20};     ///< N ≥ 1 (and < n_dof).
+  double shift_hz{0.0};  ///< Shift σ in Hz (eigenvalues nearest (2πσ)² are found), ≥ 0.
+  int vtk_modes{6};      ///< Mode shapes written as VTK files, ≥ 0.
   SourceLocation where{};
 };
 
 /// The `receptance:` section: point receptance H(f) = u/F of a rail, by a direct complex solve
 /// of (K − ω²M + iωD) u = F at each frequency.
 struct ReceptanceSpec {
-  bool present{false};           ///< The section was given.
-  double f_min_hz{20.0};         ///< Lowest frequency in Hz, > 0.
-  double f_max_hz{3000.0};       ///< Highest frequency in Hz, > f_min_hz.
-  int num_frequencies{300};      ///< ≥ 2, logarithmically spaced.
+  bool present{false};       ///< The section was given.
+  double f_min_hz{20.0};     ///< Lowest frequency in Hz, > 0.
+  double f_max_hz{3000.0};   ///< Highest frequency in Hz, > f_min_hz.
+  int num_frequencies{300};  ///< ≥ 2, logarithmically spaced.
   RailSide rail{RailSide::kLeft};
   /// Arc length near which to take the points (the sleeper nearest to it and the following
   /// mid-span), m. Unset: the middle of the track.

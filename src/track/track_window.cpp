@@ -11,7 +11,8 @@ namespace ferro::track {
 
 std::optional<TrackSpec> MakeTravellingWindowSpec(const TrackSpec& track, double length, std::string* why) {
   if (track.track_types.size() != 1) {
-    *why = fmt::format("the track has {} track types (the window must be uniform bay by bay)", track.track_types.size());
+    *why =
+        fmt::format("the track has {} track types (the window must be uniform bay by bay)", track.track_types.size());
     return std::nullopt;
   }
   const auto& right = track.geometry.right.samples;

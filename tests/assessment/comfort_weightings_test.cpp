@@ -27,7 +27,8 @@ constexpr Weighting kAll[] = {Weighting::kWb, Weighting::kWc, Weighting::kWd, We
 /* The pre-warping constant c of a section (the rule of iir_filter.h) and the analogue frequency
    f_a = c tan(πf/fs)/(2π) that the bilinear transform maps to the digital frequency f. */
 double PrewarpConstant(const AnalogSection& s, double fs) {
-  if (s.prewarp_hz > 0.0 && s.prewarp_hz < 0.45 * fs) return 2.0 * kPi * s.prewarp_hz / std::tan(kPi * s.prewarp_hz / fs);
+  if (s.prewarp_hz > 0.0 && s.prewarp_hz < 0.45 * fs)
+    return 2.0 * kPi * s.prewarp_hz / std::tan(kPi * s.prewarp_hz / fs);
   return 2.0 * fs;
 }
 double MappedFrequency(const AnalogSection& s, double f, double fs) {
@@ -42,9 +43,9 @@ double WarpingBoundDb(std::span<const AnalogSection> sections, double f, double 
   constexpr double kStep = 1e-5;  // in ln f
   double nepers = 0.0;
   for (const AnalogSection& s : sections) {
-    const double slope = (std::log(std::abs(s.Response(f * std::exp(kStep)))) -
-                          std::log(std::abs(s.Response(f * std::exp(-kStep))))) /
-                         (2.0 * kStep);
+    const double slope =
+        (std::log(std::abs(s.Response(f * std::exp(kStep)))) - std::log(std::abs(s.Response(f * std::exp(-kStep))))) /
+        (2.0 * kStep);
     nepers += std::abs(slope) * std::abs(MappedFrequency(s, f, fs) / f - 1.0);
   }
   return 1.1 * 20.0 / std::log(10.0) * nepers;
@@ -149,7 +150,7 @@ TEST(ComfortWeightings, CharacteristicValues) {
   EXPECT_NEAR(std::abs(AnalogResponse(wd, 1.0)), 1.011, 5e-4);
   EXPECT_NEAR(std::abs(AnalogResponse(wd, 16.0)) * 16.0 / (std::abs(AnalogResponse(wd, 8.0)) * 8.0), 1.0, 0.02);
   WeightingParameters no_band = ParametersOf(Weighting::kWb);
-  no_band.f1_hz = 0.0;     // remove the band limits to see the step's asymptotes
+  no_band.f1_hz = 0.0;  // remove the band limits to see the step's asymptotes
   no_band.f2_hz = 1e6;
   no_band.f3_hz = no_band.f4_hz = 1e5;
   const auto wb = WeightingSections(no_band);
@@ -164,7 +165,7 @@ TEST(SperlingWeighting, FactoredFilterHasTheClosedFormMagnitude) {
   for (SperlingDirection d : {SperlingDirection::kVertical, SperlingDirection::kLateral}) {
     const auto sections = SperlingSections(d);
     ASSERT_EQ(sections.size(), 2u);
-    EXPECT_NEAR(sections[0].prewarp_hz, 6.128, 1e-3);  // √γ of the pole pair
+    EXPECT_NEAR(sections[0].prewarp_hz, 6.128, 1e-3);   // √γ of the pole pair
     EXPECT_NEAR(sections[1].prewarp_hz, 0.7237, 1e-4);  // the real pole
     for (double f : {0.1, 0.5, 1.0, 2.0, 4.0, 5.5, 8.0, 16.0, 30.0, 80.0})
       EXPECT_NEAR(std::abs(AnalogResponse(sections, f)) / SperlingWeightingMagnitude(d, f), 1.0, kTol * TolScale())

@@ -81,7 +81,8 @@ TEST(SlidingMeanOverDistance, NonUniformSampling) {
   const VecX mean = SlidingMeanOverDistance(s, x, {2.0, 0.25}, &centres);
   ASSERT_GT(mean.size(), 200);
   for (Eigen::Index i = 0; i < mean.size(); ++i)
-    ASSERT_NEAR(mean[i], std::sin(k * centres[i]) * std::sin(k) / k, (h_max * h_max * k * k / 12.0) * TolScale() + 1e-14);
+    ASSERT_NEAR(mean[i], std::sin(k * centres[i]) * std::sin(k) / k,
+                (h_max * h_max * k * k / 12.0) * TolScale() + 1e-14);
 }
 
 TEST(SlidingMeanOverDistance, ShortRecordAndBadInput) {
@@ -111,8 +112,9 @@ TEST(LowPassForce, SineAmplitudeFollowsTheButterworthTransferFunction) {
     const double digital = 1.0 / std::sqrt(1.0 + std::pow(std::tan(kPi * f / fs) / std::tan(kPi * 20.0 / fs), 8));
     const double analog = 1.0 / std::sqrt(1.0 + std::pow(f / 20.0, 8));
     EXPECT_NEAR(amplitude / digital, 1.0, 1e-9 * TolScale() + 1e3 * kEps) << f << " Hz";
-    EXPECT_NEAR(amplitude / analog, 1.0, 4.0 * 1.1 * std::abs(std::pow(kPi * f / fs, 2) - std::pow(kPi * 20.0 / fs, 2)) /
-                                             3.0 * TolScale() + 1e-9)
+    EXPECT_NEAR(
+        amplitude / analog, 1.0,
+        4.0 * 1.1 * std::abs(std::pow(kPi * f / fs, 2) - std::pow(kPi * 20.0 / fs, 2)) / 3.0 * TolScale() + 1e-9)
         << f << " Hz";
   }
   EXPECT_THROW(LowPassForce(30.0, VecX::Ones(10)), Error);  // fs below 2 × 20 Hz
@@ -249,8 +251,8 @@ TEST(BandPassAround, SineAmplitudeFollowsTheButterworthBandPass) {
   EXPECT_NEAR(BandGain(5.0, f0, fs), std::sqrt(0.5), 2e-3);
   EXPECT_NEAR(BandGain(9.0, f0, fs), std::sqrt(0.5), 2e-3);
   EXPECT_LT(BandPassAround(fs, VecX::Constant(5000, 30e3), f0).cwiseAbs().maxCoeff(), 1e-8);  // a curving force
-  EXPECT_THROW(BandPassAround(fs, VecX::Ones(100), 1.5), Error);   // f0 − 2 Hz ≤ 0
-  EXPECT_THROW(BandPassAround(20.0, VecX::Ones(100), 9.0), Error);  // 11 Hz above Nyquist
+  EXPECT_THROW(BandPassAround(fs, VecX::Ones(100), 1.5), Error);                              // f0 − 2 Hz ≤ 0
+  EXPECT_THROW(BandPassAround(20.0, VecX::Ones(100), 9.0), Error);                            // 11 Hz above Nyquist
 }
 
 TEST(AssessStability, SlidingRmsOfASineIsItsAmplitudeOverRootTwoInTheBestBand) {

@@ -27,9 +27,7 @@ VecX Sine(double amplitude, double f, double offset, Eigen::Index n) {
   return x;
 }
 
-double AnalogueGain(Weighting w, double f) {
-  return std::abs(AnalogResponse(WeightingSections(ParametersOf(w)), f));
-}
+double AnalogueGain(Weighting w, double f) { return std::abs(AnalogResponse(WeightingSections(ParametersOf(w)), f)); }
 
 /* The hand calculation's error budget: the digital weighting differs from the analogue by
    ≤ 0.001 dB (1.2e-4) below 4 Hz at 1 kHz (comfort_weightings_test); every 5 s block holds whole
@@ -72,7 +70,8 @@ TEST(RideComfort, PercentileIsTakenOverTheBlocksOfAPeriod) {
   // little into the next block (≤ 1 %: the tolerance).
   const Eigen::Index nb = 5000;
   VecX ay(60 * nb);
-  for (Eigen::Index k = 0; k < 60 * nb; ++k) ay[k] = 0.01 * static_cast<double>(k / nb + 1) * std::sin(2.0 * kPi * k / kFs);
+  for (Eigen::Index k = 0; k < 60 * nb; ++k)
+    ay[k] = 0.01 * static_cast<double>(k / nb + 1) * std::sin(2.0 * kPi * k / kFs);
   const RideComfortResult r = EvaluateRideComfort(kFs, 0.0, VecX(), ay, VecX());
   const double gain = AnalogueGain(Weighting::kWd, 1.0) / std::sqrt(2.0);
   EXPECT_NEAR(r.periods[0].a_p95_m_s2[1] / (0.01 * 57.05 * gain), 1.0, 0.01 * TolScale());
@@ -136,9 +135,9 @@ TEST(SperlingIndex, SineMatchesTheHandCalculationAndSperlingsFormula) {
 
 TEST(RideComfort, RejectsBadInput) {
   const VecX a = VecX::Zero(6000);
-  EXPECT_THROW(EvaluateRideComfort(100.0, 0.0, a, a, a), Error);            // below 160 Hz
-  EXPECT_THROW(EvaluateRideComfort(kFs, 0.0, VecX(), VecX(), VecX()), Error);  // no axis
-  EXPECT_THROW(EvaluateRideComfort(kFs, 0.0, a, VecX::Zero(5999), a), Error);  // lengths differ
+  EXPECT_THROW(EvaluateRideComfort(100.0, 0.0, a, a, a), Error);                         // below 160 Hz
+  EXPECT_THROW(EvaluateRideComfort(kFs, 0.0, VecX(), VecX(), VecX()), Error);            // no axis
+  EXPECT_THROW(EvaluateRideComfort(kFs, 0.0, a, VecX::Zero(5999), a), Error);            // lengths differ
   EXPECT_THROW(EvaluateRideComfort(kFs, 0.0, VecX::Zero(4999), VecX(), VecX()), Error);  // < 5 s
   RideComfortOptions o;
   o.period_s = 1.0;  // shorter than a block

@@ -71,20 +71,21 @@ TEST(CurvingBalance, RailForcesCarryTheWeightAndTheCentrifugalForceOnTheArc) {
   ASSERT_EQ(r.exit_code, 0) << r.output;
   ferro::Diagnostics d;
   ferro::schema::CsvTable wheels;
-  ASSERT_TRUE(ferro::schema::ReadCsvTable((dir / "out" / "rigid" / "wheels.csv").string(), {}, "wheels.csv", {}, &d,
-                                      &wheels))
+  ASSERT_TRUE(
+      ferro::schema::ReadCsvTable((dir / "out" / "rigid" / "wheels.csv").string(), {}, "wheels.csv", {}, &d, &wheels))
       << d.Format();
   std::vector<int> y_cols, q_cols;
   for (size_t c = 0; c < wheels.columns.size(); ++c) {
     const std::string& n = wheels.columns[c];
-    const auto ends = [&](const std::string& s) { return n.size() > s.size() && n.compare(n.size() - s.size(), s.size(), s) == 0; };
+    const auto ends = [&](const std::string& s) {
+      return n.size() > s.size() && n.compare(n.size() - s.size(), s.size(), s) == 0;
+    };
     if (ends(".Y")) y_cols.push_back(static_cast<int>(c));
     if (ends(".Q")) q_cols.push_back(static_cast<int>(c));
   }
   ASSERT_EQ(y_cols.size(), 8u);
   ASSERT_EQ(q_cols.size(), 8u);
-  const ferro::io::MbsSpec vehicle =
-      ferro::io::LoadMbsModel(examples + "/manchester-vehicle1/vehicle.yaml", {}, &d);
+  const ferro::io::MbsSpec vehicle = ferro::io::LoadMbsModel(examples + "/manchester-vehicle1/vehicle.yaml", {}, &d);
   ASSERT_FALSE(d.has_errors()) << d.Format();
   double M = 0.0;
   for (const auto& body : vehicle.model.bodies) M += body.mass;
@@ -105,8 +106,8 @@ TEST(CurvingBalance, RailForcesCarryTheWeightAndTheCentrifugalForceOnTheArc) {
   // The car runs freely (no traction): its curving resistance slows it by 0.15 % on the arc,
   // and the balance holds for the speed it has there (from the arc length s of wheelsets.csv).
   ferro::schema::CsvTable stations;
-  ASSERT_TRUE(ferro::schema::ReadCsvTable((dir / "out" / "rigid" / "wheelsets.csv").string(), {}, "wheelsets.csv", {}, &d,
-                                      &stations))
+  ASSERT_TRUE(ferro::schema::ReadCsvTable((dir / "out" / "rigid" / "wheelsets.csv").string(), {}, "wheelsets.csv", {},
+                                          &d, &stations))
       << d.Format();
   ASSERT_EQ(stations.columns[1], "s");
   double t_a = 0.0, s_a = 0.0, t_b = 0.0, s_b = 0.0;
@@ -158,7 +159,8 @@ TEST(CurvingBalance, RailForcesCarryTheWeightAndTheCentrifugalForceOnTheArc) {
   // value is the median of its wheelsets.csv column over the section.
   std::vector<double> lead_y;
   for (const auto& row : stations.rows)
-    if (row[0] >= c.at("section").at("t_start_s").get<double>() - 1e-9 && row[0] <= 9.0 + 1e-9) lead_y.push_back(row[2]);
+    if (row[0] >= c.at("section").at("t_start_s").get<double>() - 1e-9 && row[0] <= 9.0 + 1e-9)
+      lead_y.push_back(row[2]);
   ASSERT_FALSE(lead_y.empty());
   std::nth_element(lead_y.begin(), lead_y.begin() + static_cast<long>(lead_y.size() / 2), lead_y.end());
   const double lead_median = lead_y[lead_y.size() / 2];

@@ -106,8 +106,8 @@ TEST(FerroCli, BadModelsNameFileLineAndKeyAndExitWithTwo) {
 TEST(FerroCli, TrackStaticWritesEveryResult) {
   const fs::path out = TempDir("static");
   const RunResult r = RunFerro("track-static " + Example() + " --out " + out.string() +
-                          " --no-plots --set geometry.straight.length=60 --set track_types[0].length=60"
-                          " --set static_loads[0].s=30 --set static_loads[1].s=30");
+                               " --no-plots --set geometry.straight.length=60 --set track_types[0].length=60"
+                               " --set static_loads[0].s=30 --set static_loads[1].s=30");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   for (const char* f : {"summary.json", "nodes.csv", "track_undeformed.vtk", "track_deformed.vtk"})
     EXPECT_TRUE(fs::exists(out / f)) << f;
@@ -125,10 +125,11 @@ TEST(FerroCli, AMechanismIsAnInputErrorAtTheFoundation) {
   const fs::path out = TempDir("mechanism");
   const std::string f = "foundation_types.Foundation1.stiffness.";
   const std::string p = "sleeper_types.Sleeper1.pad.stiffness.";
-  const RunResult r = RunFerro("track-static " + Example() + " --out " + out.string() +
-                               " --no-plots --set geometry.straight.length=6 --set track_types[0].length=6"
-                               " --set static_loads[0].s=3 --set static_loads[1].s=3 --set " + f + "rotational=0 --set " +
-                               f + "torsional=0 --set " + p + "rotational=0 --set " + p + "torsional=0");
+  const RunResult r =
+      RunFerro("track-static " + Example() + " --out " + out.string() +
+               " --no-plots --set geometry.straight.length=6 --set track_types[0].length=6"
+               " --set static_loads[0].s=3 --set static_loads[1].s=3 --set " +
+               f + "rotational=0 --set " + f + "torsional=0 --set " + p + "rotational=0 --set " + p + "torsional=0");
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("error: foundation_types.Foundation1.stiffness: the track is a mechanism"), std::string::npos)
       << r.output;

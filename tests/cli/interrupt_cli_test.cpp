@@ -196,7 +196,7 @@ TEST(OutputFolder, RigidRunAfterFlexibleRunIsRefusedWithoutForce) {
 
   const auto forced = ShortRigidRun(out, "--force");
   ASSERT_EQ(forced.exit_code, 0) << forced.output;
-  EXPECT_FALSE(fs::exists(out / "flexible"));                  // nothing stale left to plot
+  EXPECT_FALSE(fs::exists(out / "flexible"));                     // nothing stale left to plot
   EXPECT_FALSE(fs::exists(out / "fig18_flexible_vs_rigid.png"));  // nor its old plots
   EXPECT_EQ(Summary(out / "rigid").at("completed"), true);
 }
@@ -309,12 +309,11 @@ TEST(Resume, RigidRunInterruptedAndResumedWritesTheUninterruptedRunsFiles) {
 TEST(Resume, FlexibleRunWithTrackVtkInterruptedAndResumedWritesTheUninterruptedRunsFiles) {
   // The FE track (travelling window) and its VTK series as well: 1 ms rows, interrupted past the
   // checkpoint at 0.1 s of the 0.25 s.
-  ExpectResumedRunEqualsUninterrupted(
-      "flexible",
-      {Example("manchester-vehicle1/run.yaml"), "--track", "flexible", "--no-plots", "--quiet", "--set",
-       "run.duration=0.25", "--set", "run.skip_time=0", "--set", "run.checkpoint_every=0.1", "--set",
-       "run.vtk_every=50"},
-      "flexible", "wheelsets.csv", 150);
+  ExpectResumedRunEqualsUninterrupted("flexible",
+                                      {Example("manchester-vehicle1/run.yaml"), "--track", "flexible", "--no-plots",
+                                       "--quiet", "--set", "run.duration=0.25", "--set", "run.skip_time=0", "--set",
+                                       "run.checkpoint_every=0.1", "--set", "run.vtk_every=50"},
+                                      "flexible", "wheelsets.csv", 150);
 }
 
 TEST(Resume, AnotherRunsFolderOrSettingsAreRefused) {

@@ -118,10 +118,10 @@ TEST(NumericalFailure, ATrackDynamicsStepThatDoesNotConvergeWritesItsSummary) {
   // `ferro track-dynamic` with one predictor–corrector iteration allowed: the first step fails.
   // Before, summary.json was not written at all.
   const fs::path out = Out("track-dynamic");
-  const auto r = RunFerro("track-dynamic " + Example("track-dynamics/track-literature-damping.yaml") + " --out " +
-                          out.string() +
-                          " --no-plots --set dynamic_analysis.integrator.max_iterations=1"
-                          " --set dynamic_analysis.duration=0.002");
+  const auto r =
+      RunFerro("track-dynamic " + Example("track-dynamics/track-literature-damping.yaml") + " --out " + out.string() +
+               " --no-plots --set dynamic_analysis.integrator.max_iterations=1"
+               " --set dynamic_analysis.duration=0.002");
   EXPECT_EQ(r.exit_code, 1) << r.output;
   EXPECT_NE(r.output.find("t = 0.000100 s (step 1): predictor-corrector iterations did not converge"),
             std::string::npos)

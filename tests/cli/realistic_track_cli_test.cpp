@@ -26,8 +26,9 @@ namespace fs = std::filesystem;
 TEST(RealisticTrack, QuickScenarioMatrixCompletesWithPhysicallyPossibleForces) {
   const fs::path out = fs::temp_directory_path() / ("ferro-realistic-track-" + std::to_string(::getpid()));
   fs::remove_all(out);
-  const std::string cmd = "/usr/bin/python3 " + std::string(FERRO_SOURCE_DIR) + "/scripts/run_scenario_matrix.py --subset quick --ferro " +
-                          ferro::test::Ferro() + " --out " + out.string() + " 2>&1";
+  const std::string cmd = "/usr/bin/python3 " + std::string(FERRO_SOURCE_DIR) +
+                          "/scripts/run_scenario_matrix.py --subset quick --ferro " + ferro::test::Ferro() + " --out " +
+                          out.string() + " 2>&1";
   FILE* pipe = popen(cmd.c_str(), "r");
   ASSERT_NE(pipe, nullptr);
   std::string output;

@@ -51,8 +51,8 @@ std::string RenderedDom(const fs::path& page, const fs::path& probe) {
   html.insert(end == std::string::npos ? html.size() : end, script);
   std::ofstream(probe, std::ios::binary) << html;
   return RunShell(fmt::format("chromium --headless --disable-gpu --no-sandbox --virtual-time-budget=10000 --dump-dom "
-                           "'file://{}'",
-                           fs::absolute(probe).string()))
+                              "'file://{}'",
+                              fs::absolute(probe).string()))
       .output;
 }
 
@@ -77,9 +77,9 @@ TEST(ReportCli, PageOfARunRendersInChromiumWithItsTablesAndEveryPlot) {
 
   const std::string dom = RenderedDom(fs::path(out) / "report.html", fs::path(out) / "report-probe.html");
   ASSERT_FALSE(dom.empty()) << "chromium printed no DOM";
-  for (const char* id : {"run-rigid", "hunting-rigid", "en14363-wheels-rigid", "en14363-axles-rigid",
-                         "en14363-stability-rigid", "en14363-accelerations-rigid", "en12299-rigid",
-                         "track-loading-rigid", "plots", "model-echo"})
+  for (const char* id :
+       {"run-rigid", "hunting-rigid", "en14363-wheels-rigid", "en14363-axles-rigid", "en14363-stability-rigid",
+        "en14363-accelerations-rigid", "en12299-rigid", "track-loading-rigid", "plots", "model-echo"})
     EXPECT_NE(dom.find(fmt::format("id=\"{}\"", id)), std::string::npos) << id;
   EXPECT_NE(dom.find(fmt::format("data-images=\"{}\"", pngs)), std::string::npos) << "expected " << pngs << " images";
   EXPECT_NE(dom.find("data-broken=\"0\""), std::string::npos);
@@ -121,9 +121,9 @@ TEST(ReportCli, PageOfACurvingRunOnBothTracksHasItsCurvingAndTrackLoadingTables)
   ASSERT_EQ(rep.exit_code, 0) << rep.output;
   const std::string dom = RenderedDom(fs::path(out) / "report.html", fs::path(out) / "report-probe.html");
   ASSERT_FALSE(dom.empty()) << "chromium printed no DOM";
-  for (const char* id : {"curving-wheelsets-rigid", "curving-wheels-rigid", "curving-wheelsets-flexible",
-                         "curving-wheels-flexible", "track-loading-rigid", "track-loading-flexible",
-                         "en14363-stability-flexible"})
+  for (const char* id :
+       {"curving-wheelsets-rigid", "curving-wheels-rigid", "curving-wheelsets-flexible", "curving-wheels-flexible",
+        "track-loading-rigid", "track-loading-flexible", "en14363-stability-flexible"})
     EXPECT_NE(dom.find(fmt::format("id=\"{}\"", id)), std::string::npos) << id;
   // The leading outer wheel's largest rail-seat load on the page is summary.json's (kN, 2 decimals).
   const auto summary = nlohmann::json::parse(Read(fs::path(out) / "flexible" / "summary.json"));

@@ -177,7 +177,8 @@ TEST(RunCli, CriticalSpeedWritesARowAndAResultFolderPerRun) {
   ASSERT_TRUE(j.contains("rigid") && j.contains("method")) << j.dump();
   const auto& rigid = j["rigid"];
   ASSERT_TRUE(rigid.contains("critical_speed_kmh") && rigid["runs"].is_number_integer()) << j.dump();
-  EXPECT_TRUE(rigid["critical_speed_kmh"].is_null() ? rigid["note"].is_string() : rigid["highest_stable_kmh"].is_number())
+  EXPECT_TRUE(rigid["critical_speed_kmh"].is_null() ? rigid["note"].is_string()
+                                                    : rigid["highest_stable_kmh"].is_number())
       << j.dump();
   ASSERT_EQ(rows.size(), rigid["runs"].get<size_t>()) << j.dump();
   ASSERT_GE(rows.size(), 1u);
@@ -214,12 +215,12 @@ TEST(RunCli, BadRunInputIsReportedWithExitCode2) {
   struct Case {
     std::string set, expect;
   };
-  for (const Case& c : {Case{"run.speed_kmh=0", "run.speed_kmh: expected a speed in km/h within (0, 600]"},
-                        Case{"run.time_step=0.5", "run.time_step: expected a time step in s within [1e-06, 0.01]"},
-                        Case{"run.start_s=480", "the vehicle does not stay on the track"},
-                        Case{"run.duratoin=3", "duratoin"},
-                        Case{"track.extent=partial", "track.extent: expected one of {window, whole}"},
-                        Case{"vehicle.wheelsets=[nope]", "got 'nope'"}}) {
+  for (const Case& c :
+       {Case{"run.speed_kmh=0", "run.speed_kmh: expected a speed in km/h within (0, 600]"},
+        Case{"run.time_step=0.5", "run.time_step: expected a time step in s within [1e-06, 0.01]"},
+        Case{"run.start_s=480", "the vehicle does not stay on the track"}, Case{"run.duratoin=3", "duratoin"},
+        Case{"track.extent=partial", "track.extent: expected one of {window, whole}"},
+        Case{"vehicle.wheelsets=[nope]", "got 'nope'"}}) {
     const auto r = RunFerro("run " + Demo() + " --out " + out + " --track rigid --no-plots --quiet --set " + c.set);
     EXPECT_EQ(r.exit_code, 2) << c.set << "\n" << r.output;
     EXPECT_NE(r.output.find(c.expect), std::string::npos) << c.set << "\n" << r.output;

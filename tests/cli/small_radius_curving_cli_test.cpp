@@ -33,11 +33,11 @@ TEST(SmallRadiusCurving, FlangeContactAndAngleOfAttackFollowTheBogieGeometry) {
   const std::string examples = FERRO_EXAMPLES_DIR;
   // Placed on the arc (s 180–430 m) at s = 200 m; 4 s, the first 2 s (the settling onto the
   // curving position) omitted: 27.8 m of arc in the table.
-  const auto r = ferro::test::RunFerro("run " + examples + "/realistic-track/manchester-vehicle1.yaml --out " +
-                                       dir.string() +
-                                       " --track rigid --no-plots --quiet --set track.model=curve-r300.yaml"
-                                       " --set run.speed_kmh=50 --set run.start_s=200 --set run.duration=4"
-                                       " --set run.skip_time=2");
+  const auto r =
+      ferro::test::RunFerro("run " + examples + "/realistic-track/manchester-vehicle1.yaml --out " + dir.string() +
+                            " --track rigid --no-plots --quiet --set track.model=curve-r300.yaml"
+                            " --set run.speed_kmh=50 --set run.start_s=200 --set run.duration=4"
+                            " --set run.skip_time=2");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   std::ifstream in(dir / "rigid" / "summary.json");
   std::stringstream text;
@@ -50,10 +50,11 @@ TEST(SmallRadiusCurving, FlangeContactAndAngleOfAttackFollowTheBogieGeometry) {
     const nlohmann::json& trail = c["wheelsets"][bogie + ".wheelset_rear"];
     const double psi_l = lead["angle_of_attack_rad"], psi_t = trail["angle_of_attack_rad"];
     const double y_l = lead["lateral_shift_m"], y_t = trail["lateral_shift_m"];
-    std::printf("[ small radius ] %s: AoA lead %.2f, trail %.2f mrad (difference %.2f, 2a/R %.2f); y lead %.2f, "
-                "trail %.2f mm; θ from y %.2f mrad, lead AoA from it %.2f mrad\n",
-                bogie.c_str(), 1e3 * psi_l, 1e3 * psi_t, 1e3 * (psi_t - psi_l), 2e3 * a / R, 1e3 * y_l, 1e3 * y_t,
-                1e3 * (y_l - y_t) / (2 * a), 1e3 * ((y_l - y_t) / (2 * a) - a / R));
+    std::printf(
+        "[ small radius ] %s: AoA lead %.2f, trail %.2f mrad (difference %.2f, 2a/R %.2f); y lead %.2f, "
+        "trail %.2f mm; θ from y %.2f mrad, lead AoA from it %.2f mrad\n",
+        bogie.c_str(), 1e3 * psi_l, 1e3 * psi_t, 1e3 * (psi_t - psi_l), 2e3 * a / R, 1e3 * y_l, 1e3 * y_t,
+        1e3 * (y_l - y_t) / (2 * a), 1e3 * ((y_l - y_t) / (2 * a) - a / R));
     // The wheelsets' own yaw in the primary suspension (its yaw stiffness against the creep
     // moments of curving) is what the rigid-frame relations leave out: measured on this run 0.50
     // mrad on the difference (both bogies) and 0.79 / 0.06 mrad on the leading angle (front /

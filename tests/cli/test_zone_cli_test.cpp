@@ -53,10 +53,10 @@ TEST(TestZoneCli, EstimatesOfThreeSectionsAreTheirMeanPlusKStandardDeviations) {
   std::vector<std::string> dirs;
   for (int seed : {11, 12, 13}) {
     const std::string dir = fmt::format("{}/seed{}", out, seed);
-    const RunResult r = RunFerro(fmt::format(
-        "run {} --out {} --track rigid --quiet --set track.model=straight.yaml --set run.speed_kmh=160 "
-        "--set run.duration=3 --set run.start_s=40 --set track.model.irregularities.synthetic[0].seed={}",
-        run, dir, seed));
+    const RunResult r = RunFerro(
+        fmt::format("run {} --out {} --track rigid --quiet --set track.model=straight.yaml --set run.speed_kmh=160 "
+                    "--set run.duration=3 --set run.start_s=40 --set track.model.irregularities.synthetic[0].seed={}",
+                    run, dir, seed));
     ASSERT_EQ(r.exit_code, 0) << r.output;
     dirs.push_back(dir);
   }
@@ -77,7 +77,8 @@ TEST(TestZoneCli, EstimatesOfThreeSectionsAreTheirMeanPlusKStandardDeviations) {
       y_q_limit = std::min(y_q_limit, w["Y_over_Q_2m"]["limit"].get<double>());
     }
     for (const auto& [name, x] : en["axles"].items()) b = std::max(b, x["sum_Y_2m_N"]["max_abs"].get<double>());
-    for (const auto& [name, p] : en["carbody"].items()) d = std::max(d, p["lateral_y_star"]["max_abs_m_s2"].get<double>());
+    for (const auto& [name, p] : en["carbody"].items())
+      d = std::max(d, p["lateral_y_star"]["max_abs_m_s2"].get<double>());
     y_q.push_back(a);
     sum_y.push_back(b);
     q_max.push_back(c);

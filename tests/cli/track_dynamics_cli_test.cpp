@@ -32,9 +32,7 @@ fs::path TempDir(const std::string& name) {
   return dir;
 }
 
-std::string Example(const std::string& name) {
-  return std::string(FERRO_EXAMPLES_DIR) + "/track-dynamics/" + name;
-}
+std::string Example(const std::string& name) { return std::string(FERRO_EXAMPLES_DIR) + "/track-dynamics/" + name; }
 
 int CountLines(const fs::path& p) {
   std::ifstream in(p);
@@ -54,7 +52,8 @@ const std::string kShort =
 
 TEST(FerroCliTrackDynamic, WritesHistoryVtkSeriesAndSummary) {
   const fs::path out = TempDir("dyn");
-  const RunResult r = RunFerro("track-dynamic " + Example("track-literature-damping.yaml") + " --out " + out.string() + kShort);
+  const RunResult r =
+      RunFerro("track-dynamic " + Example("track-literature-damping.yaml") + " --out " + out.string() + kShort);
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("# Resolved model"), std::string::npos);
   EXPECT_NE(r.output.find("speed_kmh: 90"), std::string::npos);
@@ -79,8 +78,8 @@ TEST(FerroCliTrackDynamic, BadInputExitsWithCode2AndTheLine) {
 
 TEST(FerroCliTrackDynamic, ModelWithoutDynamicSectionIsAnInputError) {
   const fs::path out = TempDir("nodyn");
-  const RunResult r =
-      RunFerro("track-dynamic " + std::string(FERRO_EXAMPLES_DIR) + "/track-validation/track.yaml --out " + out.string());
+  const RunResult r = RunFerro("track-dynamic " + std::string(FERRO_EXAMPLES_DIR) +
+                               "/track-validation/track.yaml --out " + out.string());
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("dynamic_analysis: missing section"), std::string::npos) << r.output;
 }
@@ -94,14 +93,15 @@ TEST(FerroCliTrackDynamic, HelpListsTheOptions) {
 
 TEST(FerroCliTrackModes, ModesAndReceptanceOfAShortTrack) {
   const fs::path out = TempDir("modes");
-  const std::string shorter = " --set geometry.straight.length=12 --set track_types[0].length=12 --set receptance.s=6 --no-plots";
+  const std::string shorter =
+      " --set geometry.straight.length=12 --set track_types[0].length=12 --set receptance.s=6 --no-plots";
   RunResult r = RunFerro("track-modes " + Example("receptance-literature-damping.yaml") + " --out " + out.string() +
                          shorter + " --set modes.num_modes=5 --set modes.vtk_modes=2");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_EQ(CountLines(out / "modes.csv"), 6);
   EXPECT_TRUE(fs::exists(out / "vtk" / "mode_002.vtk"));
-  r = RunFerro("track-receptance " + Example("receptance-literature-damping.yaml") + " --out " + out.string() + shorter +
-               " --set receptance.num_frequencies=20 --no-progress");
+  r = RunFerro("track-receptance " + Example("receptance-literature-damping.yaml") + " --out " + out.string() +
+               shorter + " --set receptance.num_frequencies=20 --no-progress");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_EQ(CountLines(out / "receptance.csv"), 21);
   EXPECT_NE(r.output.find("pinned-pinned formula f_pp = 1392.4 Hz"), std::string::npos) << r.output;

@@ -60,8 +60,8 @@ Table ReadCsv(const fs::path& path) {
 
 TEST(TrackGeometryCli, WritesEveryFileAndRailsCombineTheComponents) {
   const fs::path out = TempDir("example");
-  const RunResult r =
-      RunFerro("track-geometry '" + Example("track-irregularities/track.yaml") + "' --out '" + out.string() + "' --no-plots");
+  const RunResult r = RunFerro("track-geometry '" + Example("track-irregularities/track.yaml") + "' --out '" +
+                               out.string() + "' --no-plots");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   for (const char* f : {"geometry.csv", "psd.csv", "track_mesh.vtk", "summary.json"})
     EXPECT_TRUE(fs::exists(out / f)) << f;
@@ -73,10 +73,9 @@ TEST(TrackGeometryCli, WritesEveryFileAndRailsCombineTheComponents) {
   for (size_t i = 0; i < g.rows.size(); ++i) {
     const double zl = g.at(i, "left_z"), zr = g.at(i, "right_z"), yl = g.at(i, "left_y"), yr = g.at(i, "right_y");
     worst = std::max({worst, std::abs(0.5 * (zl + zr) - g.at(i, "vertical_profile")),
-                      std::abs(zl - zr - g.at(i, "cross_level")),
-                      std::abs(0.5 * (yl + yr) - g.at(i, "alignment")),
-                      std::abs(yl - yr - 1.5 - g.at(i, "gauge")),
-                      std::abs(g.at(i, "left_x") - g.at(i, "s")), std::abs(g.at(i, "right_x") - g.at(i, "s"))});
+                      std::abs(zl - zr - g.at(i, "cross_level")), std::abs(0.5 * (yl + yr) - g.at(i, "alignment")),
+                      std::abs(yl - yr - 1.5 - g.at(i, "gauge")), std::abs(g.at(i, "left_x") - g.at(i, "s")),
+                      std::abs(g.at(i, "right_x") - g.at(i, "s"))});
     peak = std::max(peak, std::abs(g.at(i, "vertical_profile")));
   }
   EXPECT_LT(worst, 2e-9);
@@ -185,8 +184,9 @@ RunResult RunWithRecord(const std::string& name, const std::string& text, fs::pa
   const fs::path dir = TempDir(name);
   *record = dir / "record.csv";
   std::ofstream(*record) << text;
-  return RunFerro("track-geometry '" + Example("track-irregularities/track.yaml") + "' --out '" + (dir / "out").string() +
-                  "' --no-plots --set 'irregularities.measured[0].file=" + record->string() + "'");
+  return RunFerro("track-geometry '" + Example("track-irregularities/track.yaml") + "' --out '" +
+                  (dir / "out").string() + "' --no-plots --set 'irregularities.measured[0].file=" + record->string() +
+                  "'");
 }
 
 TEST(TrackGeometryCli, RejectsANonIncreasingDistanceWithExitCode2) {

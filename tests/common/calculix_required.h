@@ -9,13 +9,13 @@
 
 #include "calculix/calculix_deck.h"
 
-#define FERRO_REQUIRE_CALCULIX()                                                        \
-  do {                                                                                  \
-    if (!::ferro::calculix::IsCalculixAvailable()) {                                          \
-      const char* ci = std::getenv("CI");                                               \
-      if (ci != nullptr && std::string(ci) == "true") {                                 \
-        FAIL() << "ccx (CalculiX) is not installed; scripts/setup.sh installs it";      \
-      }                                                                                 \
-      GTEST_SKIP() << "ccx (CalculiX) is not installed (bash scripts/setup.sh)";        \
-    }                                                                                   \
+#define FERRO_REQUIRE_CALCULIX()                                                   \
+  do {                                                                             \
+    if (!::ferro::calculix::IsCalculixAvailable()) {                               \
+      const char* ci = std::getenv("CI");                                          \
+      if (ci != nullptr && std::string(ci) == "true") {                            \
+        FAIL() << "ccx (CalculiX) is not installed; scripts/setup.sh installs it"; \
+      }                                                                            \
+      GTEST_SKIP() << "ccx (CalculiX) is not installed (bash scripts/setup.sh)";   \
+    }                                                                              \
   } while (0)

@@ -25,11 +25,11 @@ inline std::string ReferenceDir() {
 
 }  // namespace ferro::test
 
-#define FERRO_REQUIRE_REFERENCE_FILE(ok, what)                                          \
-  do {                                                                                  \
-    if (!(ok)) {                                                                        \
-      const char* ci = std::getenv("CI");                                               \
-      if (ci != nullptr && std::string(ci) == "true") FAIL() << "missing " << (what);   \
-      GTEST_SKIP() << "missing " << (what);                                             \
-    }                                                                                   \
+#define FERRO_REQUIRE_REFERENCE_FILE(ok, what)                                        \
+  do {                                                                                \
+    if (!(ok)) {                                                                      \
+      const char* ci = std::getenv("CI");                                             \
+      if (ci != nullptr && std::string(ci) == "true") FAIL() << "missing " << (what); \
+      GTEST_SKIP() << "missing " << (what);                                           \
+    }                                                                                 \
   } while (0)

@@ -17,8 +17,8 @@
 namespace ferro::contact {
 namespace {
 
-constexpr double kGamma = 0.05;   // cone slope tan γ
-constexpr double kKnife = 0.2e-3; // "knife edge": rail cap radius, m
+constexpr double kGamma = 0.05;    // cone slope tan γ
+constexpr double kKnife = 0.2e-3;  // "knife edge": rail cap radius, m
 
 ProfilePoints Cone() {
   ProfilePoints p;
@@ -50,7 +50,7 @@ WheelsetTrackSetup ConeSetup() {
   WheelsetTrackSetup s;
   s.wheel = {Cone(), Cone()};
   s.rail = {KnifeEdge(), KnifeEdge()};
-  s.back_to_back = 1.4;  // tape circle 0.75 m from the axle centre
+  s.back_to_back = 1.4;            // tape circle 0.75 m from the axle centre
   s.flange_back = {-0.05, -0.05};  // the cone has no flange: its first point
   s.gauge_depth = 0.1e-3;
   const Profile r = Profile::Build(KnifeEdge());
@@ -71,14 +71,14 @@ void ExactCone(double y, double* r_left, double* r_right, double* gamma_left, do
     // Into the wheelset frame (roll about x by ph).
     const double xa = std::cos(ph) * cy + std::sin(ph) * cz;
     const double rad = std::sqrt(std::pow(-std::sin(ph) * cy + std::cos(ph) * cz, 2));
-    const double u = sg * xa;                  // axial coordinate towards the field side
+    const double u = sg * xa;  // axial coordinate towards the field side
     const double rho = r0 - kGamma * (u - 0.75);
     const double c = 1.0 / std::sqrt(1.0 + kGamma * kGamma);
     // Contact point = centre moved by ρk along the cone normal (towards the axle, tilted).
     const double rad_c = rad - kKnife * c, u_c = u + kKnife * kGamma * c * 1.0;
     *rr = r0 - kGamma * (u_c - 0.75);
     *ga = std::atan(kGamma) + sg * ph;
-    return (rad - rho) * c - kKnife;           // distance of the centre from the cone minus ρk
+    return (rad - rho) * c - kKnife;  // distance of the centre from the cone minus ρk
     (void)rad_c;
   };
   for (int it = 0; it < 50; ++it) {
@@ -170,7 +170,10 @@ TEST(ContactSearch, NewtonAndBruteForceAgreeOverTheManchesterSweep) {
         int j_best = -1;
         for (int j = 0; j < brute.count; ++j) {
           const double dd = (newton.points[i].p_TCr - brute.points[j].p_TCr).norm();
-          if (dd < best) { best = dd; j_best = j; }
+          if (dd < best) {
+            best = dd;
+            j_best = j;
+          }
         }
         ASSERT_GE(j_best, 0) << "y = " << y << ": brute force found no contact";
         const double dw = (newton.points[i].p_TCw - brute.points[j_best].p_TCw).norm();
@@ -186,7 +189,8 @@ TEST(ContactSearch, NewtonAndBruteForceAgreeOverTheManchesterSweep) {
   EXPECT_GT(compared, 22);
   EXPECT_GT(flange, 0) << "the sweep should reach flange contact";
   RecordProperty("worst_distance_mm", std::to_string(worst * 1e3));
-  std::printf("Newton vs brute force: %d contacts (%d flange), worst distance %.3g mm\n", compared, flange, worst * 1e3);
+  std::printf("Newton vs brute force: %d contacts (%d flange), worst distance %.3g mm\n", compared, flange,
+              worst * 1e3);
 }
 
 TEST(ContactSearch, InvariantUnderRigidMotionOfTheWholeSetup) {

@@ -52,8 +52,9 @@ TEST(KalkerCoefficients, TabulatedPointsOfTheReferenceCsv) {
 
 TEST(KalkerCoefficients, DerivedNu030Values) {
   constexpr double kPrinted = 0.6e-3;  // printed to 3 decimals
-  const struct { double g, c11, c22, c23; } cases[] = {{1.0, 4.300, 3.729, 1.500}, {0.5, 3.813, 3.036, 0.953},
-                                                      {2.0, 5.275, 5.020, 2.682}};
+  const struct {
+    double g, c11, c22, c23;
+  } cases[] = {{1.0, 4.300, 3.729, 1.500}, {0.5, 3.813, 3.036, 0.953}, {2.0, 5.275, 5.020, 2.682}};
   for (const auto& c : cases) {
     const KalkerCoefficients k = CalcKalkerCoefficients(c.g, 0.30);
     EXPECT_NEAR(k.c11, c.c11, kPrinted * test::TolScale());
@@ -66,7 +67,8 @@ TEST(KalkerCoefficients, AsymptotesContinueTheTableContinuously) {
   constexpr double kJoin = 1e-6;  // relative, across the table end
   for (double nu : {0.0, 0.28, 0.5}) {
     for (double end : {0.1, 10.0}) {
-      const KalkerCoefficients in = CalcKalkerCoefficients(end, nu), out = CalcKalkerCoefficients(end * (end < 1 ? 1 - 1e-9 : 1 + 1e-9), nu);
+      const KalkerCoefficients in = CalcKalkerCoefficients(end, nu),
+                               out = CalcKalkerCoefficients(end * (end < 1 ? 1 - 1e-9 : 1 + 1e-9), nu);
       EXPECT_NEAR(out.c11, in.c11, kJoin * in.c11 * test::TolScale());
       EXPECT_NEAR(out.c22, in.c22, kJoin * in.c22 * test::TolScale());
       EXPECT_NEAR(out.c23, in.c23, kJoin * in.c23 * test::TolScale());

@@ -24,8 +24,8 @@ namespace {
 const std::string kProfiles = std::string(FERRO_SOURCE_DIR) + "/data/profiles/en15302/";
 
 struct AnnexECase {
-  int number;                      // E1 … E9
-  char left, right;                // wheel profiles (Ferro's mirror of the standard's layout)
+  int number;                        // E1 … E9
+  char left, right;                  // wheel profiles (Ferro's mirror of the standard's layout)
   double radius_left, radius_right;  // mm
 };
 
@@ -138,8 +138,8 @@ TEST(En15302AnnexE, EquivalentConicityWithinTheStandardsToleranceAtEveryTabulate
         EXPECT_LE(tan_ge[i], table[i][4]) << "ŷ = " << table[i][0] << " mm: above the supplementary band";
         continue;
       }
-      EXPECT_TRUE(inside) << "ŷ = " << table[i][0] << " mm: tan γe " << tan_ge[i] << ", standard " << reference
-                          << " ± " << tolerance;
+      EXPECT_TRUE(inside) << "ŷ = " << table[i][0] << " mm: tan γe " << tan_ge[i] << ", standard " << reference << " ± "
+                          << tolerance;
     }
   }
   EXPECT_EQ(compared, 9 * 66);

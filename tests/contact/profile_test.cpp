@@ -35,13 +35,19 @@ double MaxDeviation(const Profile& p, const ProfilePoints& pts, double y_lo, dou
       const double s = p.length() * k / n;
       const auto q = p.Eval(s);
       const double d = std::hypot(q.y - pts.y[i], q.z - pts.z[i]);
-      if (d < best) { best = d; sb = s; }
+      if (d < best) {
+        best = d;
+        sb = s;
+      }
     }
     for (double h = p.length() / n; h > 1e-12; h *= 0.5) {
       for (double s : {sb - h, sb + h}) {
         const auto q = p.Eval(s);
         const double d = std::hypot(q.y - pts.y[i], q.z - pts.z[i]);
-        if (d < best) { best = d; sb = s; }
+        if (d < best) {
+          best = d;
+          sb = s;
+        }
       }
     }
     worst = std::max(worst, best);
@@ -53,8 +59,8 @@ double MaxDeviation(const Profile& p, const ProfilePoints& pts, double y_lo, dou
 void AlignLikeGauge(const Profile& p, ProfilePoints* pts) {
   const Profile q = Profile::Build(*pts);
   const double dz = p.z_top() - q.z_top();
-  const double dy = p.Eval(p.FirstCrossingOfHeight(p.z_top() - 0.014)).y -
-                    q.Eval(q.FirstCrossingOfHeight(q.z_top() - 0.014)).y;
+  const double dy =
+      p.Eval(p.FirstCrossingOfHeight(p.z_top() - 0.014)).y - q.Eval(q.FirstCrossingOfHeight(q.z_top() - 0.014)).y;
   for (double& v : pts->y) v += dy;
   for (double& v : pts->z) v += dz;
 }
@@ -313,8 +319,7 @@ TEST(ProfileReader, AByteOrderMarkIsSkippedInEveryFormat) {
   const std::string bom = "\xEF\xBB\xBF";
   ProfileReadOptions o;
   for (const auto& [name, text] : std::vector<std::pair<std::string, std::string>>{
-           {"a.csv", "# comment\ny_mm,z_mm\n-1,0\n0,0\n1,0\n2,0\n3,0\n"},
-           {"a.dat", "-1 0\n0 0\n1 0\n2 0\n3 0\n"}}) {
+           {"a.csv", "# comment\ny_mm,z_mm\n-1,0\n0,0\n1,0\n2,0\n3,0\n"}, {"a.dat", "-1 0\n0 0\n1 0\n2 0\n3 0\n"}}) {
     Diagnostics plain_d, bom_d;
     const auto plain = ParseProfileText(text, name, o, &plain_d);
     const auto with_bom = ParseProfileText(bom + text, name, o, &bom_d);

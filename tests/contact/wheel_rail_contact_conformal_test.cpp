@@ -58,9 +58,10 @@ TEST(WheelForces, FlangeRootPatchFitsItsInterpenetrationZoneAndTheLoadIsContinuo
   });
   EXPECT_EQ(untouched, 0);
   EXPECT_EQ(unzoned, 0) << "every conformal contact must have its zone measured";
-  std::printf("  flange root: %d conformal evaluations, largest b/(u0 + h/4) %.3f, largest load %.0f N, largest step "
-              "%.0f N at y = %.3f mm, largest conformal N/δ^1.5 %.3g N/m^1.5\n",
-              conformal, worst_ratio, n_max, worst_step, 1e3 * worst_y, n_conformal_max);
+  std::printf(
+      "  flange root: %d conformal evaluations, largest b/(u0 + h/4) %.3f, largest load %.0f N, largest step "
+      "%.0f N at y = %.3f mm, largest conformal N/δ^1.5 %.3g N/m^1.5\n",
+      conformal, worst_ratio, n_max, worst_step, 1e3 * worst_y, n_conformal_max);
   EXPECT_GT(conformal, 50) << "the sweep must cross the conformal flange root";
   EXPECT_LE(worst_ratio, 1.0);
   // N/δ^1.5 of a conformal contact: 1.26e11 N/m^1.5 measured (the tread's Hertz constant is of

@@ -31,8 +31,8 @@ namespace ferro::contact {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-constexpr ConicityMethod kAllMethods[] = {ConicityMethod::kNonlinearIntegration,
-                                          ConicityMethod::kHarmonicLinearisation, ConicityMethod::kLinearRegression};
+constexpr ConicityMethod kAllMethods[] = {ConicityMethod::kNonlinearIntegration, ConicityMethod::kHarmonicLinearisation,
+                                          ConicityMethod::kLinearRegression};
 
 TEST(EquivalentConicity, LinearDeltaRGivesTheConeSlopeByEveryMethod) {
   std::vector<double> ys, dr;
@@ -136,8 +136,8 @@ TEST(WheelForces, CompleteEvaluationDoesNotAllocate) {
   const auto g = test::S1002On60E1At1To40();
   // Every creep law with Hertz, and FASTSIM / Polach with the Kik–Piotrowski patch (fixed arrays).
   const std::pair<NormalModel, CreepModel> models[] = {
-      {NormalModel::kHertz, CreepModel::kKalkerLinear},  {NormalModel::kHertz, CreepModel::kShenHedrickElkins},
-      {NormalModel::kHertz, CreepModel::kPolach},        {NormalModel::kHertz, CreepModel::kFastsim},
+      {NormalModel::kHertz, CreepModel::kKalkerLinear},    {NormalModel::kHertz, CreepModel::kShenHedrickElkins},
+      {NormalModel::kHertz, CreepModel::kPolach},          {NormalModel::kHertz, CreepModel::kFastsim},
       {NormalModel::kKikPiotrowski, CreepModel::kFastsim}, {NormalModel::kKikPiotrowski, CreepModel::kPolach}};
   for (const auto& [normal, model] : models) {
     ContactModelParameters p;

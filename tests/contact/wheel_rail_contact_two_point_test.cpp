@@ -46,8 +46,9 @@ TEST(WheelForces, NormalForceIsContinuousWhereASecondContactAppearsOrSwaps) {
                 ToString(model), worst, worst_y * 1e3, n_max, two_point);
     EXPECT_EQ(untouched, 0);
     EXPECT_GT(two_point, 1000) << "the sweep must cross the two-point zones";
-    EXPECT_LT(worst, 0.03 * n_max * test::TolScale()) << ToString(model) << ": largest step " << worst
-                                                         << " N at y = " << worst_y << " m, largest load " << n_max << " N";
+    EXPECT_LT(worst, 0.03 * n_max * test::TolScale())
+        << ToString(model) << ": largest step " << worst << " N at y = " << worst_y << " m, largest load " << n_max
+        << " N";
   }
 }
 

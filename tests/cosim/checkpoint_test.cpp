@@ -47,7 +47,9 @@ class FrameRecorder final : public RunObserver {
   std::vector<double>& Column(const std::string& key) {
     return key == "t" ? t : key == "y" ? y : key == "yaw" ? yaw : key == "q" ? q : key == "rail_z" ? rail_z : state;
   }
-  const std::vector<double>& Column(const std::string& key) const { return const_cast<FrameRecorder*>(this)->Column(key); }
+  const std::vector<double>& Column(const std::string& key) const {
+    return const_cast<FrameRecorder*>(this)->Column(key);
+  }
 };
 
 struct Checkpointed {

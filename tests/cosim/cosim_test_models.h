@@ -18,9 +18,9 @@
 
 namespace ferro::cosim::test {
 
-inline constexpr double kConeSlope = 0.05;     // tan γ of the conical wheels
-inline constexpr double kRailCrown = 0.005;    // crown radius of the narrow "rails" under the cones, m
-inline constexpr double kR0 = 0.46;            // nominal rolling radius, m
+inline constexpr double kConeSlope = 0.05;   // tan γ of the conical wheels
+inline constexpr double kRailCrown = 0.005;  // crown radius of the narrow "rails" under the cones, m
+inline constexpr double kR0 = 0.46;          // nominal rolling radius, m
 inline constexpr double kRailAxisDepth = 0.09105;
 
 inline contact::ProfilePoints ConeProfile() {
@@ -55,7 +55,7 @@ inline contact::WheelsetTrackSetup ConeSetup() {
   s.wheel = {ConeProfile(), ConeProfile()};
   s.rail = {NarrowRail(), NarrowRail()};
   s.nominal_radius = {kR0, kR0};
-  s.back_to_back = 1.38;          // flange back (first cone point, y = −0.06): tape circles at ±0.75 m
+  s.back_to_back = 1.38;  // flange back (first cone point, y = −0.06): tape circles at ±0.75 m
   s.flange_back = {-0.06, -0.06};
   s.gauge_depth = 0.5e-3;
   const contact::Profile r = contact::Profile::Build(NarrowRail());

@@ -50,8 +50,8 @@ TEST(FreeWheelset, S1002On60E1HuntsAtTheWavelengthOfItsEquivalentConicity) {
   const std::vector<double> dr =
       contact::CalcRollingRadiusDifference(m.contact_geometry, ys, contact::RigidSeat::kLevelWheels);
   std::vector<double> centres;
-  const std::vector<double> lambda_e = contact::CalcEquivalentConicity(
-      ys, dr, {amplitude}, contact::ConicityMethod::kNonlinearIntegration, &centres);
+  const std::vector<double> lambda_e =
+      contact::CalcEquivalentConicity(ys, dr, {amplitude}, contact::ConicityMethod::kNonlinearIntegration, &centres);
   const double b = m.contact_geometry.tape_offset(contact::Side::kLeft);
   const double klingel = 2.0 * M_PI * std::sqrt(test::kR0 * b / lambda_e[0]);
   std::printf("  S1002/60E1 1:40: amplitude %.2f mm, tan γe %.4f, wavelength %.3f m vs %.3f m from γe (%+.2f %%)\n",
@@ -94,8 +94,9 @@ TEST(CoupledRun, FlexibleTrackTendsToTheRigidOneAsItStiffens) {
     ASSERT_TRUE(out.completed) << out.failure;
     const double dy = MaxDifference(flex.t, flex.y, rigid.t, rigid.y, 0.05);
     const double dq = MaxDifference(flex.t, flex.q, rigid.t, rigid.q, 0.05);
-    std::printf("  stiffness ×%-4g: max |y_flex − y_rigid| %.3e m, max |Q_flex − Q_rigid| %.1f N, %.2f iterations/step\n",
-                scale, dy, dq, static_cast<double>(out.track_iterations) / out.steps);
+    std::printf(
+        "  stiffness ×%-4g: max |y_flex − y_rigid| %.3e m, max |Q_flex − Q_rigid| %.1f N, %.2f iterations/step\n",
+        scale, dy, dq, static_cast<double>(out.track_iterations) / out.steps);
     // Each tenfold stiffening must bring the wheel load closer to the rigid-track one.
     EXPECT_LT(dq, previous);
     previous = dq;

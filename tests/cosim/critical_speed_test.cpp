@@ -246,15 +246,16 @@ TEST(CriticalSpeedAssessment, JudgesARunFromItsWheelsetsHunting) {
   EXPECT_EQ(stopped.failure, "t = 0.4 s: derailed");
 
   // Sustained or growing, but settled below a tenth of the offset: stable; at a tenth: not.
-  EXPECT_TRUE(AssessCriticalSpeedRun(p, Completed(true), std::vector{Metrics(V::kSustained, 0.0, 0.0, 0.4e-3)}, spec)
-                  .stable);
-  EXPECT_FALSE(AssessCriticalSpeedRun(p, Completed(true), std::vector{Metrics(V::kGrowing, -0.3, -0.2, 0.5e-3)}, spec)
-                   .stable);
+  EXPECT_TRUE(
+      AssessCriticalSpeedRun(p, Completed(true), std::vector{Metrics(V::kSustained, 0.0, 0.0, 0.4e-3)}, spec).stable);
+  EXPECT_FALSE(
+      AssessCriticalSpeedRun(p, Completed(true), std::vector{Metrics(V::kGrowing, -0.3, -0.2, 0.5e-3)}, spec).stable);
   // A limit cycle above it is hunting; "too small to tell" is stable whatever the amplitude says.
-  EXPECT_FALSE(AssessCriticalSpeedRun(p, Completed(true), std::vector{Metrics(V::kSustained, 0.0, 0.0, 1e-3)}, spec)
-                   .stable);
-  EXPECT_TRUE(AssessCriticalSpeedRun(p, Completed(true), std::vector{Metrics(V::kTooSmallToTell, kNaN, kNaN, kNaN)}, spec)
-                  .stable);
+  EXPECT_FALSE(
+      AssessCriticalSpeedRun(p, Completed(true), std::vector{Metrics(V::kSustained, 0.0, 0.0, 1e-3)}, spec).stable);
+  EXPECT_TRUE(
+      AssessCriticalSpeedRun(p, Completed(true), std::vector{Metrics(V::kTooSmallToTell, kNaN, kNaN, kNaN)}, spec)
+          .stable);
   const CriticalSpeedRun growing = AssessCriticalSpeedRun(
       p, Completed(true), std::vector{Metrics(V::kDecaying, 2.0, 2.0, 1e-3), Metrics(V::kGrowing, -0.3, -0.2, 4e-3)},
       spec);

@@ -74,10 +74,12 @@ TEST(FreeWheelset, ConicalWheelsetOnACurveTakesThePureRollingOffset) {
       ++n;
     }
   const double mean = sum / n;
-  std::printf("  R = %.0f m: y0 = −r0 b/(λ_e R) = %.3f mm; run: mean y over the last 10 s %.3f mm (%+.2f %%), "
-              "hunting analysis: curving offset removed %s, quasi-static at the end %.3f mm, verdict %s (sigma %.4g 1/s, end amplitude %.3g mm)\n",
-              R, 1e3 * y0, 1e3 * mean, 100.0 * (mean / y0 - 1.0), h.curving_offset_removed ? "yes" : "no",
-              1e3 * h.quasi_static_end, ToString(h.verdict), h.verdict_decay_rate, 1e3 * h.amplitude_end);
+  std::printf(
+      "  R = %.0f m: y0 = −r0 b/(λ_e R) = %.3f mm; run: mean y over the last 10 s %.3f mm (%+.2f %%), "
+      "hunting analysis: curving offset removed %s, quasi-static at the end %.3f mm, verdict %s (sigma %.4g 1/s, end "
+      "amplitude %.3g mm)\n",
+      R, 1e3 * y0, 1e3 * mean, 100.0 * (mean / y0 - 1.0), h.curving_offset_removed ? "yes" : "no",
+      1e3 * h.quasi_static_end, ToString(h.verdict), h.verdict_decay_rate, 1e3 * h.amplitude_end);
   // Measured: the run's mean 0.00 %, the analysis's quasi-static offset +0.03 % from y0 (with the
   // cone slope 0.05 instead of λ_e the formula is 3.1 % off: the roll of the wheelset on the
   // crowns steepens the gradient). Tolerance 1 %: the mean of a sustained (free-wheelset) hunting
@@ -143,8 +145,8 @@ TEST(FreeWheelset, FollowsALongAlignmentWaveKinematically) {
   const Eigen::Vector3d c = A.colPivHouseholderQr().solve(y);
   const double ratio = std::hypot(c[0], c[1]) / a;
   const double phase = std::atan2(c[0], c[1]);  // 0: in phase with sin(2π s/L)
-  std::printf("  λ_e %.4f, L_K %.2f m: amplitude ratio %.4f (kinematic %.4f, %+.2f %%), phase %.2f°\n", lambda_e,
-              L_K, ratio, expected, 100.0 * (ratio / expected - 1.0), phase * 180.0 / M_PI);
+  std::printf("  λ_e %.4f, L_K %.2f m: amplitude ratio %.4f (kinematic %.4f, %+.2f %%), phase %.2f°\n", lambda_e, L_K,
+              ratio, expected, 100.0 * (ratio / expected - 1.0), phase * 180.0 / M_PI);
   EXPECT_NEAR(ratio / expected, 1.0, 0.015 * ferro::test::TolScale());
   EXPECT_LT(std::abs(phase), 5.0 * M_PI / 180.0);
 }

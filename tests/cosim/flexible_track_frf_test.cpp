@@ -133,11 +133,12 @@ TEST(FlexibleTrackFrf, VerticalWheelLoadOverASinusoidFollowsTheTracksReceptance)
       hi = std::max(hi, p);
       mean += p / static_cast<double>(h.size());
     }
-    std::printf("  λ = %.2f m (%.1f Hz): |P|/a = %.4g N/m; linear on the track's receptance %.4g N/m (mean over "
-                "the bay; %.4g … %.4g across it), %+.2f %% from the mean; |H_T| %.3g (sleeper), %.3g (mid-span) m/N, "
-                "1/k_H %.3g m/N\n",
-                c.wavelength, f, measured, mean, lo, hi, 100.0 * (measured / mean - 1.0), std::abs(h.front()),
-                std::abs(h[3]), 1.0 / k_H);
+    std::printf(
+        "  λ = %.2f m (%.1f Hz): |P|/a = %.4g N/m; linear on the track's receptance %.4g N/m (mean over "
+        "the bay; %.4g … %.4g across it), %+.2f %% from the mean; |H_T| %.3g (sleeper), %.3g (mid-span) m/N, "
+        "1/k_H %.3g m/N\n",
+        c.wavelength, f, measured, mean, lo, hi, 100.0 * (measured / mean - 1.0), std::abs(h.front()), std::abs(h[3]),
+        1.0 / k_H);
     // Measured (2026-12-24): −0.25 % (43.5 Hz) and −0.54 % (76.9 Hz) from the mean over the bay,
     // whose receptances spread the linear load by ±1.6 %. Tolerance 1.5 % of the mean: the moving
     // wheel averages the bay, and the Hertz nonlinearity (P/Q0 ≤ 8 %) and the fit's separation

@@ -30,8 +30,7 @@ struct Signal {
 
 /* y = y_eq + A e^{−σ t} sin(2π f t + φ), sampled every dt on [0, duration] (the CSV rate of
    `ferro run`: 10 exchange steps of 1e-4 s). */
-Signal Damped(double y_eq, double A, double sigma, double f, double phase, double dt = 1e-3,
-              double duration = 10.0) {
+Signal Damped(double y_eq, double A, double sigma, double f, double phase, double dt = 1e-3, double duration = 10.0) {
   Signal s;
   const int n = static_cast<int>(std::lround(duration / dt)) + 1;
   for (int i = 0; i < n; ++i) {

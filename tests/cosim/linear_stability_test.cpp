@@ -137,9 +137,10 @@ TEST(ConstrainedWheelset, CriticalSpeedMatchesRouthHurwitz) {
     ASSERT_TRUE(std::isfinite(vc_closed));
     const CriticalSpeedResult r = CalcLinearCriticalSpeed(ConstrainedWheelsetSystem(w, p), 1.0, 3 * vc_closed, 1e-6);
     ASSERT_TRUE(r.found);
-    std::printf("constrained wheelset λ_e = %.2f: V_c = %.6f m/s (%.2f km/h) eigen, %.6f m/s Routh–Hurwitz, "
-                "f = %.4f Hz\n",
-                conicity, r.speed, 3.6 * r.speed, vc_closed, r.frequency);
+    std::printf(
+        "constrained wheelset λ_e = %.2f: V_c = %.6f m/s (%.2f km/h) eigen, %.6f m/s Routh–Hurwitz, "
+        "f = %.4f Hz\n",
+        conicity, r.speed, 3.6 * r.speed, vc_closed, r.frequency);
     // Bisection to 1e-6 m/s: the two agree to that (relative 1e-7 on ~50 m/s).
     EXPECT_NEAR(r.speed, vc_closed, 2e-6 * TolScale());
     EXPECT_GT(ConstrainedWheelsetHurwitz(w, p, 0.99 * vc_closed), 0.0);
@@ -273,10 +274,11 @@ TEST(Bogie, AlfaPendularBogieIsStableAt90KmH) {
     const BogieParameters bp = AlfaPendularBogie(0.226, dampers);
     const LinearMode h = CalcHuntingMode(BogieSystem(bp), 25.0);
     const CriticalSpeedResult r = CalcLinearCriticalSpeed(BogieSystem(bp), 1.0, 300.0, 1e-4);
-    std::printf("Alfa Pendular bogie (%s anti-yaw dampers), λ_e = 0.226: at 25 m/s σ = %.3f 1/s, f = %.3f Hz, "
-                "λ = %.2f m; V_c = %.2f m/s (%.1f km/h)%s\n",
-                dampers ? "with" : "without", h.decay_rate, h.frequency, h.wavelength, r.speed, 3.6 * r.speed,
-                r.found ? "" : " (none found)");
+    std::printf(
+        "Alfa Pendular bogie (%s anti-yaw dampers), λ_e = 0.226: at 25 m/s σ = %.3f 1/s, f = %.3f Hz, "
+        "λ = %.2f m; V_c = %.2f m/s (%.1f km/h)%s\n",
+        dampers ? "with" : "without", h.decay_rate, h.frequency, h.wavelength, r.speed, 3.6 * r.speed,
+        r.found ? "" : " (none found)");
     EXPECT_GT(h.decay_rate, 0.0);
     EXPECT_GT(r.speed, 25.0);
     EXPECT_FALSE(r.unstable_at_v_min);
@@ -325,8 +327,8 @@ TEST(LinearStability, HuntingAnalysisOfTheLinearResponseGivesTheEigenvalue) {
     HuntingVerdict verdict;
   };
   const LinearSystem free_ws = FreeWheelsetSystem(w);
-  for (const Case& c : {Case{&constrained, 0.8 * vc, HuntingVerdict::kDecaying},
-                        Case{&free_ws, 10.0, HuntingVerdict::kGrowing}}) {
+  for (const Case& c :
+       {Case{&constrained, 0.8 * vc, HuntingVerdict::kDecaying}, Case{&free_ws, 10.0, HuntingVerdict::kGrowing}}) {
     std::vector<double> t;
     const std::vector<double> y = FreeResponse(*c.sys, c.speed, 2e-3, 1e-3, 8.0, &t);
     HuntingAnalysisOptions o;
@@ -336,8 +338,8 @@ TEST(LinearStability, HuntingAnalysisOfTheLinearResponseGivesTheEigenvalue) {
     const LinearMode& h = modes.front();
     ASSERT_GT(modes.size(), 1u);
     ASSERT_GT(std::abs(modes[1].decay_rate), 10 * std::abs(h.decay_rate));  // the premise above
-    std::printf("V = %.2f m/s: eigen σ = %.6f 1/s, f = %.6f Hz; hunting analysis σ = %.6f, f = %.6f (%s)\n",
-                c.speed, h.decay_rate, h.frequency, m.decay_rate, m.frequency, ToString(m.verdict));
+    std::printf("V = %.2f m/s: eigen σ = %.6f 1/s, f = %.6f Hz; hunting analysis σ = %.6f, f = %.6f (%s)\n", c.speed,
+                h.decay_rate, h.frequency, m.decay_rate, m.frequency, ToString(m.verdict));
     EXPECT_EQ(m.verdict, c.verdict);
     EXPECT_NEAR(m.decay_rate, h.decay_rate, kEigenRateRelTol * std::abs(h.decay_rate) * TolScale());
     EXPECT_NEAR(m.frequency, h.frequency, kEigenFrequencyRelTol * h.frequency * TolScale());
@@ -352,8 +354,7 @@ TEST(LinearStability, BadParametersAreRejectedByName) {
     FreeWheelsetSystem(w);
     FAIL() << "expected ferro::Error";
   } catch (const ferro::Error& e) {
-    EXPECT_NE(std::string(e.what()).find("wheelset.f22: expected a number > 0, got -1"), std::string::npos)
-        << e.what();
+    EXPECT_NE(std::string(e.what()).find("wheelset.f22: expected a number > 0, got -1"), std::string::npos) << e.what();
   }
   EXPECT_THROW(CalcLinearModes(FreeWheelsetSystem(ManchesterWheelset()), 0.0), ferro::Error);
   EXPECT_THROW(CalcLinearCriticalSpeed(FreeWheelsetSystem(ManchesterWheelset()), 10.0, 5.0), ferro::Error);

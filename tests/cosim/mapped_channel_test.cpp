@@ -61,8 +61,7 @@ std::string UniquePath(const std::string& name) {
   const char* dir = std::getenv("TMPDIR");
   std::string base = (dir != nullptr && *dir != '\0') ? dir : "/tmp";
   if (::access("/dev/shm", W_OK) == 0) base = "/dev/shm";
-  return base + "/ferro_channel_test_" + std::to_string(::getpid()) + "_" +
-         std::to_string(counter++) + "_" + name;
+  return base + "/ferro_channel_test_" + std::to_string(::getpid()) + "_" + std::to_string(counter++) + "_" + name;
 }
 
 std::uint64_t Bits(double x) { return std::bit_cast<std::uint64_t>(x); }
@@ -186,8 +185,7 @@ TEST_P(TwoProcessesExchange, PayloadsArriveBitwiseIdenticalWithoutAllocation) {
     allocations += g_allocations.load() - before;
     Serve(tag, request.data(), n, want.data(), n_response);
     for (int j = 0; j < n_response; ++j)
-      if (Bits(response[static_cast<std::size_t>(j)]) != Bits(want[static_cast<std::size_t>(j)]))
-        ++mismatches;
+      if (Bits(response[static_cast<std::size_t>(j)]) != Bits(want[static_cast<std::size_t>(j)])) ++mismatches;
     if (mismatches != 0) {
       ADD_FAILURE() << "round trip " << k << ": response differs from the in-process call";
       break;
@@ -226,9 +224,9 @@ TEST(MappedChannel, PeerKilledWhileCallerWaitsIsAnErrorNotAHang) {
   });
   std::vector<double> req(kMaxRequest, 0.5), resp(kMaxResponse);
   for (int k = 0; k < 1000; ++k) ch.Call(0, req.data(), kMaxRequest, resp.data(), kMaxResponse);
-  ExpectError([&] { ch.Call(0, req.data(), kMaxRequest, resp.data(), kMaxResponse); },
-              {path, "peer process (pid " + std::to_string(child) + ") exited",
-               "waiting for the response to request #1001"});
+  ExpectError(
+      [&] { ch.Call(0, req.data(), kMaxRequest, resp.data(), kMaxResponse); },
+      {path, "peer process (pid " + std::to_string(child) + ") exited", "waiting for the response to request #1001"});
   EXPECT_EQ(WaitExitCode(child), 1000 + SIGKILL);
 }
 
@@ -254,8 +252,7 @@ TEST(MappedChannel, PeerKilledWhileServerWaitsIsAnErrorNotAHang) {
   }
   int n = 0;
   ExpectError([&] { ch.Receive(req.data(), kMaxRequest, &n); },
-              {path, "peer process (pid " + std::to_string(child) + ") exited",
-               "waiting for request #101"});
+              {path, "peer process (pid " + std::to_string(child) + ") exited", "waiting for request #101"});
   EXPECT_EQ(WaitExitCode(child), 1000 + SIGKILL);
 }
 
@@ -298,7 +295,12 @@ TEST(MappedChannel, PeerClosingDuringCallIsAnError) {
   ExpectError([&] { ch.Call(0, req, 4, resp, 4); },
               {path, "the peer closed the channel before answering request #1 (tag 0)"});
   server.join();
-  ExpectError([&] { ch.Close(); ch.Call(0, req, 4, resp, 4); }, {path, "Call on a closed channel"});
+  ExpectError(
+      [&] {
+        ch.Close();
+        ch.Call(0, req, 4, resp, 4);
+      },
+      {path, "Call on a closed channel"});
 }
 
 // Sizes beyond the declared capacities, or a reply of another size than expected, are errors
@@ -345,8 +347,7 @@ TEST(MappedChannel, SizesLargerThanDeclaredAreErrors) {
   ASSERT_EQ(ch.Receive(big.data(), 16, &n), 8);
   ExpectError([&] { ch.Reply(resp.data(), 5); },
               {"response size expected in [0, 4] doubles (the declared max_response), got 5"});
-  ExpectError([&] { ch.Reply(resp.data(), 3); },
-              {"Reply to request #2 (tag 8): the caller expects 4 doubles, got 3"});
+  ExpectError([&] { ch.Reply(resp.data(), 3); }, {"Reply to request #2 (tag 8): the caller expects 4 doubles, got 3"});
   caller.join();
   EXPECT_EQ(caller_error, "|mapped channel '" + path +
                               "': response to request #2 (tag 8): expected 4 doubles, the peer "
@@ -357,8 +358,7 @@ TEST(MappedChannel, SizesLargerThanDeclaredAreErrors) {
 TEST(MappedChannel, ForeignStaleCorruptOrBusyFilesAreErrors) {
   // 1. No file at all.
   const std::string missing = UniquePath("missing");
-  ExpectError([&] { MappedChannel::Open(missing, 0.05); },
-              {missing, "no channel file appeared within 0.05 s"});
+  ExpectError([&] { MappedChannel::Open(missing, 0.05); }, {missing, "no channel file appeared within 0.05 s"});
 
   // 2. A foreign file (bad magic) and a tiny one.
   const std::string foreign = UniquePath("foreign");
@@ -367,8 +367,9 @@ TEST(MappedChannel, ForeignStaleCorruptOrBusyFilesAreErrors) {
     f << std::string(4096, 'x');
   }
   ExpectError([&] { MappedChannel::Open(foreign, 1.0); },
-              {foreign, "not a Ferro channel file (magic 0x7878787878787878, expected "
-                        "0x50414d4f52524546)"});
+              {foreign,
+               "not a Ferro channel file (magic 0x7878787878787878, expected "
+               "0x50414d4f52524546)"});
   {
     std::ofstream f(foreign, std::ios::binary | std::ios::trunc);
     f << "FERRO";
@@ -413,8 +414,7 @@ TEST(MappedChannel, ForeignStaleCorruptOrBusyFilesAreErrors) {
   std::string closed_path = UniquePath("closed");
   MappedChannel closed = MappedChannel::Create(closed_path, 8, 8);
   closed.Close();
-  ExpectError([&] { MappedChannel::Open(closed_path, 1.0); },
-              {closed_path, "stale channel: closed by its creator"});
+  ExpectError([&] { MappedChannel::Open(closed_path, 1.0); }, {closed_path, "stale channel: closed by its creator"});
 }
 
 // The creator removes the file when it goes away; bad options are refused.
@@ -428,8 +428,7 @@ TEST(MappedChannel, CreatorRemovesFileAndOptionsAreChecked) {
   EXPECT_NE(::access(path.c_str(), F_OK), 0);
   MappedChannelOptions bad;
   bad.timeout = 0.0;
-  ExpectError([&] { MappedChannel::Create(path, 1, 1, bad); },
-              {"timeout: expected a number > 0 in s, got 0"});
+  ExpectError([&] { MappedChannel::Create(path, 1, 1, bad); }, {"timeout: expected a number > 0 in s, got 0"});
   bad = {};
   bad.spin_time = 1.0;
   ExpectError([&] { MappedChannel::Create(path, 1, 1, bad); }, {"spin_time: expected a number in"});
@@ -466,8 +465,8 @@ TEST(ChildProcess, EndToEndWithSpawnedProgram) {
   const std::string log = UniquePath("spawned.log");
   MappedChannel ch = MappedChannel::Create(path, kMaxRequest, kMaxResponse);
   ::setenv(kPeerEnv, path.c_str(), 1);
-  ChildProcess peer = ChildProcess::Spawn(
-      "/proc/self/exe", {"--gtest_filter=MappedChannelPeerProgram.Serve"}, ChildOptions{log});
+  ChildProcess peer =
+      ChildProcess::Spawn("/proc/self/exe", {"--gtest_filter=MappedChannelPeerProgram.Serve"}, ChildOptions{log});
   ::unsetenv(kPeerEnv);
   RequestStream stream;
   std::vector<double> req(kMaxRequest), resp(kMaxResponse), want(kMaxResponse);

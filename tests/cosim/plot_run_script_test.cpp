@@ -59,8 +59,8 @@ bool IsPng(const fs::path& p) {
 TEST(PlotRunScript, WritesEveryFigureForFlexibleAndRigid) {
   if (!HaveMatplotlib()) GTEST_SKIP() << "/usr/bin/python3 lacks numpy/matplotlib (run scripts/setup.sh)";
   const fs::path out = Scratch("plot_run");
-  const Result r = Shell("/usr/bin/python3 '" + kScripts + "/plot_run.py' '" + kData.string() + "' --out '" +
-                         out.string() + "'");
+  const Result r =
+      Shell("/usr/bin/python3 '" + kScripts + "/plot_run.py' '" + kData.string() + "' --out '" + out.string() + "'");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   for (const char* png : {"fig18_wheelset_lateral.png", "fig18_flexible_vs_rigid.png", "fig19_left_lateral_force.png",
                           "fig20_left_vertical_force.png", "y_over_q.png", "dq_over_q.png", "contact_position.png",
@@ -116,7 +116,8 @@ TEST(PlotRunScript, VerdictsWithoutARateAreLabelled) {
       "                       verdict_decay_rate_per_s=None)\n"
       "w[\"wheelset_2\"].update(verdict_basis=\"envelope_rms_ratio\", verdict_decay_rate_per_s=None)\n"
       "w[\"wheelset_3\"].update(verdict_basis=\"late_half_of_peaks\", verdict_decay_rate_per_s=0.5)\n"
-      "json.dump(j, open(p, \"w\"))' '" + summary.string() + "'");
+      "json.dump(j, open(p, \"w\"))' '" +
+      summary.string() + "'");
   ASSERT_EQ(patch.exit_code, 0) << patch.output;
   const Result r = Shell("/usr/bin/python3 '" + kScripts + "/plot_run.py' '" + run.string() + "'");
   ASSERT_EQ(r.exit_code, 0) << r.output;

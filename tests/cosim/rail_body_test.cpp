@@ -43,7 +43,8 @@ double HarmonicAmplitude(const std::vector<double>& t, const std::vector<double>
   Eigen::MatrixXd A(0, 3);
   std::vector<double> rows;
   int n = 0;
-  for (size_t i = 0; i < t.size(); ++i) if (t[i] >= t0) ++n;
+  for (size_t i = 0; i < t.size(); ++i)
+    if (t[i] >= t0) ++n;
   A.resize(n, 3);
   Eigen::VectorXd b(n);
   int r = 0;
@@ -106,10 +107,11 @@ TEST(RailBody, VerticalWheelLoadOverASinusoidFollowsTheLinearFrequencyResponse) 
     const double f = V / c.wavelength;
     const double measured = HarmonicAmplitude(rec.t, rec.q, f, 0.35) / amplitude;
     const double linear = LinearLoadPerAmplitude(750.0, k_H, m.run.rail_body, f);
-    std::printf("  λ = %.2f m (%.1f Hz), rail body %s: |P|/a = %.4g N/m, linear %.4g N/m (%+.2f %%), peak P %.0f N "
-                "of Q0 %.0f N\n",
-                c.wavelength, f, c.rail_body ? "on " : "off", measured, linear, 100.0 * (measured / linear - 1.0),
-                measured * amplitude, q0);
+    std::printf(
+        "  λ = %.2f m (%.1f Hz), rail body %s: |P|/a = %.4g N/m, linear %.4g N/m (%+.2f %%), peak P %.0f N "
+        "of Q0 %.0f N\n",
+        c.wavelength, f, c.rail_body ? "on " : "off", measured, linear, 100.0 * (measured / linear - 1.0),
+        measured * amplitude, q0);
     EXPECT_NEAR(measured / linear, 1.0, 0.01 * ferro::test::TolScale()) << "λ = " << c.wavelength;
   }
 }
@@ -207,9 +209,10 @@ TEST(RailBody, P2ForceAtADippedJointFollowsJenkinsFormula) {
       if (rec.t[i] > t_joint && rec.t[i] < t_joint + 20e-3)
         p2 = std::max(p2, -(rb.vertical_stiffness * rec.rail_z[i] + rb.vertical_damping * rec.rail_z_dot[i]));
     const double mu = 750.0;
-    const double jenkins = q0 + 2.0 * alpha * V * std::sqrt(mu / (mu + rb.mass)) *
-                                    (1.0 - rb.vertical_damping * kPi / (4.0 * std::sqrt(rb.vertical_stiffness * (mu + rb.mass)))) *
-                                    std::sqrt(rb.vertical_stiffness * mu);
+    const double jenkins =
+        q0 + 2.0 * alpha * V * std::sqrt(mu / (mu + rb.mass)) *
+                 (1.0 - rb.vertical_damping * kPi / (4.0 * std::sqrt(rb.vertical_stiffness * (mu + rb.mass)))) *
+                 std::sqrt(rb.vertical_stiffness * mu);
     std::printf("  V = %.0f m/s, 2α = %.1e rad: P2 − P0 = %.0f N, Jenkins %.0f N (%+.1f %%)\n", V, 2.0 * alpha, p2 - q0,
                 jenkins - q0, 100.0 * ((p2 - q0) / (jenkins - q0) - 1.0));
     EXPECT_NEAR((p2 - q0) / (jenkins - q0), 1.0, 0.15 * ferro::test::TolScale()) << "V = " << V;
@@ -269,12 +272,12 @@ TEST(RailBody, P1ForceAtADippedJointFollowsJenkinsFormula) {
     for (size_t i = 0; i < rec.t.size(); ++i)
       if (rec.t[i] > t_joint && rec.t[i] < t_joint + window) p1 = std::max(p1, rec.q[i]);
     const double jenkins = 2.0 * alpha * V * std::sqrt(k_H * rb.mass / (1.0 + rb.mass / M_u));
-    const double linear =
-        LinearP1(M_u, k_H, rb.mass, rb.vertical_stiffness, rb.vertical_damping, alpha, V, window);
-    std::printf("  V = %.0f m/s, 2α = %.1e rad, k_H = %.3g N/m: P1 − P0 = %.1f N; Jenkins %.1f N (%+.2f %%); "
-                "linear model %.1f N (%+.2f %%; without k_t, c_t %.1f N)\n",
-                V, 2.0 * alpha, k_H, p1 - q0, jenkins, 100.0 * ((p1 - q0) / jenkins - 1.0), linear,
-                100.0 * ((p1 - q0) / linear - 1.0), LinearP1(M_u, k_H, rb.mass, 0.0, 0.0, alpha, V, window));
+    const double linear = LinearP1(M_u, k_H, rb.mass, rb.vertical_stiffness, rb.vertical_damping, alpha, V, window);
+    std::printf(
+        "  V = %.0f m/s, 2α = %.1e rad, k_H = %.3g N/m: P1 − P0 = %.1f N; Jenkins %.1f N (%+.2f %%); "
+        "linear model %.1f N (%+.2f %%; without k_t, c_t %.1f N)\n",
+        V, 2.0 * alpha, k_H, p1 - q0, jenkins, 100.0 * ((p1 - q0) / jenkins - 1.0), linear,
+        100.0 * ((p1 - q0) / linear - 1.0), LinearP1(M_u, k_H, rb.mass, 0.0, 0.0, alpha, V, window));
     EXPECT_NEAR(LinearP1(M_u, k_H, rb.mass, 0.0, 0.0, alpha, V, window) / jenkins, 1.0, 1e-6);
     EXPECT_NEAR((p1 - q0) / linear, 1.0, 0.02 * ferro::test::TolScale()) << "V = " << V;
     EXPECT_NEAR((p1 - q0) / jenkins, 1.0, 0.08 * ferro::test::TolScale()) << "V = " << V;

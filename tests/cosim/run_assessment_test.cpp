@@ -218,9 +218,9 @@ TEST(RunAssessment, FloorRideComfortOfALateralSineOverFiveMinutes) {
   // The same record through the library directly (the code of `ferro comfort`): identical.
   const Eigen::Index first = 5000;
   const Eigen::Index n = h.size - first;
-  const assessment::RideComfortResult direct = assessment::EvaluateRideComfort(
-      kFs, 5.0, h.floor_m_s2.col(3).segment(first, n), h.floor_m_s2.col(4).segment(first, n),
-      h.floor_m_s2.col(5).segment(first, n));
+  const assessment::RideComfortResult direct =
+      assessment::EvaluateRideComfort(kFs, 5.0, h.floor_m_s2.col(3).segment(first, n),
+                                      h.floor_m_s2.col(4).segment(first, n), h.floor_m_s2.col(5).segment(first, n));
   EXPECT_EQ(direct.n_mv, c.n_mv);
   EXPECT_EQ(direct.wz.y(), c.wz.y());
 }
@@ -294,7 +294,8 @@ TEST(RunAssessment, AWheelLoadOscillatingFasterThanRollingMakesIsReportedAsChatt
     if (w == 2 && t >= 5.0 && t < 5.05) return q0 + 1.4 * q0 * std::sin(2.0 * kPi * 60.0 * (t - 5.0));
     return q0;
   };
-  const RunHistory h = MakeHistory(10.0, [](int, double) { return 0.0; }, q_of, FloorAtRest);
+  const RunHistory h = MakeHistory(
+      10.0, [](int, double) { return 0.0; }, q_of, FloorAtRest);
   const RunAssessment r = AssessRun(h, Input(q0));
   ASSERT_EQ(r.wheels.size(), 4u);
   const auto expected = [&](double a, double f) { return std::sqrt(2.0) * a * std::sin(kPi * f / kFs) * kFs; };
@@ -320,7 +321,8 @@ TEST(RunAssessment, HuntingLikeForcesAndBogieAccelerationsAgainstTheInstabilityC
   // to the first window (measured 0.42 %; the assessment test, with windows half as long, 0.85 %).
   const double f = 6.0;
   const auto y_of = [&](int w, double t) { return (w < 2 ? 20e3 : 15e3) * std::sin(2.0 * kPi * f * t); };
-  RunHistory h = MakeHistory(20.0, y_of, [](int, double) { return 60e3; }, FloorAtRest);
+  RunHistory h = MakeHistory(
+      20.0, y_of, [](int, double) { return 60e3; }, FloorAtRest);
   RunHistory with_bogie;
   with_bogie.Reserve(h.size, 2, 1, true);
   with_bogie.size = h.size;

@@ -34,8 +34,8 @@ Loaded LoadedTrack(double q_left, double q_right) {
   spec.static_loads.clear();
   track::SleeperTypeSpec& s1 = spec.sleeper_types["Sleeper1"];
   s1.pad.stiffness << 85e6, 85e6, 85e6, 1e3, 0.0, 0.0;
-  for (auto* part : {&spec.sleeper_geometries["A"].start, &spec.sleeper_geometries["A"].middle,
-                     &spec.sleeper_geometries["A"].end})
+  for (auto* part :
+       {&spec.sleeper_geometries["A"].start, &spec.sleeper_geometries["A"].middle, &spec.sleeper_geometries["A"].end})
     part->E *= 1e3;
   spec.foundation_types["Foundation1"].support.stiffness << 4783539.0, 4783539.0, 4783539.0, 1e3, 1e3, 1e3;
   Diagnostics d;
@@ -62,10 +62,10 @@ TEST(SleeperLoads, RailSeatLoadOfTheSleeperUnderAWheelIsZimmermannsAndTheSleeper
   const double Q = 100e3;
   const Loaded t = LoadedTrack(Q, Q);
   std::array<double, kMaxWheels> stations{};
-  stations[0] = 15.3;          // over a sleeper (left wheel)
-  stations[1] = 15.3;          // right wheel
-  stations[2] = 15.3 + 0.25;   // nearer to 15.3 than to 15.9 (left rail)
-  stations[3] = 15.3 + 0.35;   // nearer to 15.9 (right rail)
+  stations[0] = 15.3;         // over a sleeper (left wheel)
+  stations[1] = 15.3;         // right wheel
+  stations[2] = 15.3 + 0.25;  // nearer to 15.3 than to 15.9 (left rail)
+  stations[3] = 15.3 + 0.35;  // nearer to 15.9 (right rail)
   std::array<SleeperLoad, kMaxWheels> loads{};
   t.track->CalcSleeperLoads(stations, 4, &loads);
   EXPECT_NEAR(loads[0].s, 15.3, 1e-9);
@@ -82,7 +82,8 @@ TEST(SleeperLoads, RailSeatLoadOfTheSleeperUnderAWheelIsZimmermannsAndTheSleeper
   for (int w = 0; w < 2; ++w) {
     std::printf("[ sleeper loads ] wheel %d: seat %.1f N, Zimmermann %.1f N (%+.2e), foundation %.1f N\n", w,
                 loads[static_cast<size_t>(w)].pad_vertical, zimmermann,
-                loads[static_cast<size_t>(w)].pad_vertical / zimmermann - 1.0, loads[static_cast<size_t>(w)].foundation);
+                loads[static_cast<size_t>(w)].pad_vertical / zimmermann - 1.0,
+                loads[static_cast<size_t>(w)].foundation);
     EXPECT_NEAR(loads[static_cast<size_t>(w)].pad_vertical / zimmermann, 1.0, 3e-3 * TolScale());
     EXPECT_NEAR(loads[static_cast<size_t>(w)].pad_lateral, 0.0, 1e-6 * Q);
   }

@@ -175,7 +175,8 @@ TEST(FindStabilityDiagram, TwoRunsAtATimeGiveTheSerialDiagram) {
     for (const auto& [x, y] : {std::pair{&a.from_small, &b.from_small}, std::pair{&a.from_large, &b.from_large}}) {
       ASSERT_TRUE(x->completed) << 3.6 * x->speed << " km/h: " << x->failure;
       EXPECT_GT(x->max_amplitude_end, 0.0);  // analysed runs, not empty ones
-      EXPECT_TRUE(same(y->max_amplitude_end, x->max_amplitude_end)) << y->max_amplitude_end << " " << x->max_amplitude_end;
+      EXPECT_TRUE(same(y->max_amplitude_end, x->max_amplitude_end))
+          << y->max_amplitude_end << " " << x->max_amplitude_end;
       EXPECT_TRUE(same(y->slowest_decay_rate, x->slowest_decay_rate));
       EXPECT_EQ(y->stable, x->stable);
     }

@@ -27,8 +27,8 @@ TEST(VehicleSide, RightHandSideForcesDependOnTheStateAloneBetweenOutputs) {
   const CoupledModel m = test::FreeWheelsetModel(test::S1002Setup(), 1500.0, 10.0, 1.0);
   const RunParameters p = DefaultRunParameters(m.run);
   const PreparedVehicle pv = PrepareVehicle(m, p);
-  VehicleSide vehicle(m.vehicle, m.wheelsets, m.contact_geometry, m.contact_parameters, *m.reference,
-                      m.irregularities, pv.wheel_loads);
+  VehicleSide vehicle(m.vehicle, m.wheelsets, m.contact_geometry, m.contact_parameters, *m.reference, m.irregularities,
+                      pv.wheel_loads);
   const multibody::State a = pv.initial;
   std::array<WheelsetOutput, kMaxWheelsets> ws{};
   std::array<WheelOutput, kMaxWheels> wheels{};

@@ -33,9 +33,10 @@ TEST(FreeWheelset, ConicalWheelsHuntAtKlingelsWavelength) {
   ASSERT_TRUE(out.completed) << out.failure;
   const HuntingMetrics h = Analyse(rec, V, 1.0);
   const double klingel = 2.0 * M_PI * std::sqrt(test::kR0 * 0.75 / test::kConeSlope);
-  std::printf("  cone: wavelength %.3f m (Klingel %.3f m, %+.2f %%), %d peaks, decay rate %.3g 1/s, wall %.2f s, %ld RHS\n",
-              h.wavelength, klingel, 100.0 * (h.wavelength / klingel - 1.0), static_cast<int>(h.peaks.size()),
-              h.decay_rate, out.wall_seconds, out.vehicle_rhs);
+  std::printf(
+      "  cone: wavelength %.3f m (Klingel %.3f m, %+.2f %%), %d peaks, decay rate %.3g 1/s, wall %.2f s, %ld RHS\n",
+      h.wavelength, klingel, 100.0 * (h.wavelength / klingel - 1.0), static_cast<int>(h.peaks.size()), h.decay_rate,
+      out.wall_seconds, out.vehicle_rhs);
   ASSERT_GE(h.peaks.size(), 4u);
   // At 5 m/s the wheelset's inertia lengthens the kinematic wavelength by well under 1 %
   // (linear free wheelset, cosim/linear_stability.h); 1 % bounds it with the measurement error.

@@ -130,8 +130,8 @@ CoupledModel CurvedRun(FlexibleTrackExtent extent) {
 
 TEST(TravellingWindow, OnACantedIrregularCurveItGivesTheWholeCurvedTracksLoads) {
   WheelRecorder whole, window;
-  for (auto [extent, rec] : {std::pair{FlexibleTrackExtent::kWholeTrack, &whole},
-                             std::pair{FlexibleTrackExtent::kWindow, &window}}) {
+  for (auto [extent, rec] :
+       {std::pair{FlexibleTrackExtent::kWholeTrack, &whole}, std::pair{FlexibleTrackExtent::kWindow, &window}}) {
     const CoupledModel m = CurvedRun(extent);
     const RunOutcome out = RunInProcess(m, DefaultRunParameters(m.run), TrackFlexibility::kFlexible, rec);
     ASSERT_TRUE(out.completed) << out.failure;
@@ -166,12 +166,13 @@ TEST(TravellingWindow, OnACantedIrregularCurveItGivesTheWholeCurvedTracksLoads) 
   const double z_scale = LargestAbs(whole.t, whole_z, t0), y_rail_scale = LargestAbs(whole.t, whole_y, t0);
   const double own_weight_dy = LargestDifference(whole.t, whole.own_weight_y, window.own_weight_y, t0);
   const double dws = LargestDifference(whole.t, whole.wheelset_y, window.wheelset_y, t0);
-  std::printf("  mean Q %.2f kN: |ΔQ| ≤ %.1f N (%.2e); |ΔY| ≤ %.2f N of |Y| ≤ %.1f N (%.2e); left rail under the "
-              "wheel, from the wheel's loads: |Δd_z| ≤ %.2e m of %.2e m (%.2e), |Δd_y| ≤ %.2e m of %.2e m "
-              "(%.2e); lateral sag under the track's own weight (g sin φ, whole track only) %.2e m; wheelset "
-              "|Δy| ≤ %.2e m\n",
-              1e-3 * q0, dq, dq / q0, dy, y_scale, dy / y_scale, d_z, z_scale, d_z / z_scale, d_y, y_rail_scale,
-              d_y / y_rail_scale, own_weight_dy, dws);
+  std::printf(
+      "  mean Q %.2f kN: |ΔQ| ≤ %.1f N (%.2e); |ΔY| ≤ %.2f N of |Y| ≤ %.1f N (%.2e); left rail under the "
+      "wheel, from the wheel's loads: |Δd_z| ≤ %.2e m of %.2e m (%.2e), |Δd_y| ≤ %.2e m of %.2e m "
+      "(%.2e); lateral sag under the track's own weight (g sin φ, whole track only) %.2e m; wheelset "
+      "|Δy| ≤ %.2e m\n",
+      1e-3 * q0, dq, dq / q0, dy, y_scale, dy / y_scale, d_z, z_scale, d_z / z_scale, d_y, y_rail_scale,
+      d_y / y_rail_scale, own_weight_dy, dws);
   // Measured (2026-12-25, after the window's shift keeps the entering bay's state): |ΔQ| 7.0e-5
   // Q0, |ΔY| 2.8e-4 of |Y|max, the rail's deviation from the wheel's loads 8.5e-4 (vertical) and
   // 9.1e-4 (lateral) of its largest value; the whole track's lateral sag under its own weight in

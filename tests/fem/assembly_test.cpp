@@ -60,7 +60,7 @@ Mesh MixedMesh() {
   const Vec3 axis = Vec3(1.0, 0.3, 0.1).normalized();
   for (int i = 0; i < 4; ++i) m.node_p_W.push_back(Vec3(0.2, -0.1, 0.5) + 0.6 * i * axis);
   m.node_p_W.push_back(m.node_p_W[1] + Vec3(0.1, 0.9, -0.2));  // 4
-  m.node_p_W.push_back(Vec3(1.0, 0.4, 0.1));                    // 5
+  m.node_p_W.push_back(Vec3(1.0, 0.4, 0.1));                   // 5
   m.node_role.assign(m.node_p_W.size(), NodeRole::kOther);
   m.beam_sections.push_back(Section(210e9, 7.67e-3, 3.04e-5, 5.12e-6, 7850.0, 0.5, 2e-4));
   m.beam_sections.push_back(Section(35e9, 0.06, 2.0e-4, 8.0e-4, 2500.0, 1.2, 5e-5));
@@ -225,9 +225,9 @@ TEST(AssemblyGravity, LoadIsSumOfConsistentElementLoads) {
   VecX ref = VecX::Zero(mesh.num_dofs());
   for (const BeamElement& b : mesh.beams) {
     const BeamSection& s = mesh.beam_sections[static_cast<size_t>(b.section)];
-    const Vec12 fe = CalcBeamUniformLoad(mesh.node_p_W[static_cast<size_t>(b.n1.value)],
-                                         mesh.node_p_W[static_cast<size_t>(b.n2.value)], b.z_ref_W,
-                                         s.density * s.A * g);
+    const Vec12 fe =
+        CalcBeamUniformLoad(mesh.node_p_W[static_cast<size_t>(b.n1.value)],
+                            mesh.node_p_W[static_cast<size_t>(b.n2.value)], b.z_ref_W, s.density * s.A * g);
     ref.segment<6>(6 * b.n1.value) += fe.head<6>();
     ref.segment<6>(6 * b.n2.value) += fe.tail<6>();
   }

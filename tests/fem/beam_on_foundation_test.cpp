@@ -48,9 +48,9 @@ constexpr double kPi = 3.14159265358979323846;
 // Lx–Lz plane uses Iy (z_ref = z).
 constexpr double kE = 200e9;
 constexpr double kIy = 3.055e-5;
-constexpr double kEI = kE * kIy;      // 6.11e6 N·m²
-constexpr double kFoundation = 1.43e7;  // Winkler modulus k_f, N/m² (per metre of rail, per m of w)
-constexpr double kLoad = 1.0e5;       // Q, N (a 20 t axle: 100 kN per wheel)
+constexpr double kEI = kE * kIy;         // 6.11e6 N·m²
+constexpr double kFoundation = 1.43e7;   // Winkler modulus k_f, N/m² (per metre of rail, per m of w)
+constexpr double kLoad = 1.0e5;          // Q, N (a 20 t axle: 100 kN per wheel)
 constexpr double kSleeperSpacing = 0.6;  // a, m
 
 double Beta(double k, double EI) { return std::pow(k / (4.0 * EI), 0.25); }
@@ -100,9 +100,9 @@ class DiscreteSupportBeam {
       Complex lambda = 0.5 * (mu - std::sqrt(mu * mu - 4.0));
       if (std::abs(lambda) > 1.0) lambda = 1.0 / lambda;
       lambda_[j] = lambda;
-      char_residual_ = std::max(char_residual_, std::abs((1.0 / k) * (mu - 2.0) * (mu - 2.0) / (a * a) +
-                                                         a * (mu + 4.0) / (6.0 * EI)) /
-                                                    (a * std::abs(mu + 4.0) / (6.0 * EI)));
+      char_residual_ = std::max(char_residual_,
+                                std::abs((1.0 / k) * (mu - 2.0) * (mu - 2.0) / (a * a) + a * (mu + 4.0) / (6.0 * EI)) /
+                                    (a * std::abs(mu + 4.0) / (6.0 * EI)));
     }
     // Two equations at the loaded support(s), in the amplitudes A_j (B_j = A_j s_j / (a k)).
     Eigen::Matrix2cd G;
@@ -230,9 +230,9 @@ RailModel BuildRail(double x_first, double h, int n_elements, int support_every,
 }
 
 struct RailSolution {
-  VecX q{};              ///< Global displacements.
-  double w_load{0.0};    ///< Downward deflection under the load.
-  double M_load{0.0};    ///< Sagging moment under the load, from the loaded element's end forces.
+  VecX q{};                          ///< Global displacements.
+  double w_load{0.0};                ///< Downward deflection under the load.
+  double M_load{0.0};                ///< Sagging moment under the load, from the loaded element's end forces.
   double M_load_left{std::nan("")};  ///< The same from the element to the left (load at a node).
   double w(int node) const { return -q[6 * node + 2]; }
 };
@@ -367,8 +367,6 @@ TEST(WinklerBeam, PointLoadMomentConvergesAtOrderTwoAndDeflectionAtOrderFour) {
   }
 }
 
-
-
 TEST(WinklerBeam, LumpedFoundationIsExactlyTheDiscreteSupportSolutionAtSpacingH) {
   // Cross-check of (a) with (b): the FE Winkler model *is* a beam on supports k_f·h at spacing h,
   // so its whole O(h²) error is the lumping, not the elements.
@@ -379,7 +377,8 @@ TEST(WinklerBeam, LumpedFoundationIsExactlyTheDiscreteSupportSolutionAtSpacingH)
   const DiscreteSupportBeam exact(kEI, kFoundation * h, h, kLoad, true);
   const double w0 = exact.Deflection(0.0);
   double err = 0.0;
-  for (int i = 0; i <= n; ++i) err = std::max(err, std::abs(sol.w(i) - exact.Deflection(model.x[static_cast<size_t>(i)])));
+  for (int i = 0; i <= n; ++i)
+    err = std::max(err, std::abs(sol.w(i) - exact.Deflection(model.x[static_cast<size_t>(i)])));
   EXPECT_LT(err, kExactRoundoffTol * TolScale() * w0);
   EXPECT_NEAR(sol.M_load, exact.Moment(0.0), kExactRoundoffTol * TolScale() * exact.Moment(0.0));
 }
@@ -433,9 +432,9 @@ TEST(WinklerBeamDiscreteSupports, FeMatchesExactDiscreteSolutionToRoundoffAtEver
     for (int ne : {1, 2, 4, 8}) {
       const double h = a / ne;
       const RailModel model =
-          at_support ? BuildRail(-n_half * a, h, 2 * n_half * ne, ne, kSupportStiffness, n_half * ne)
-                     : BuildRail(-(n_half - 0.5) * a, h, (2 * n_half - 1) * ne, ne, kSupportStiffness,
-                                 (n_half - 0.5) * ne);
+          at_support
+              ? BuildRail(-n_half * a, h, 2 * n_half * ne, ne, kSupportStiffness, n_half * ne)
+              : BuildRail(-(n_half - 0.5) * a, h, (2 * n_half - 1) * ne, ne, kSupportStiffness, (n_half - 0.5) * ne);
       const RailSolution sol = SolveRail(model, kLoad);
       double line = 0.0;
       for (size_t i = 0; i < model.x.size(); ++i)
@@ -476,13 +475,13 @@ TEST(WinklerBeamDiscreteSupports, ZimmermannSmearedModelDeviationIsRecorded) {
       const double wd = exact.Deflection(0.0), Md = exact.Moment(0.0);
       const double Rd = c.k_d * (at_support ? exact.SupportDeflection(0) : exact.SupportDeflection(1));
       const double Rz = k * a * wz;
-      std::printf("  %s, beta*a = %.3f, load %s: w0 %.4f vs %.4f mm (%+.2f %%), M0 %.3f vs %.3f kN m (%+.2f %%), "
-                  "max seat load %.2f vs %.2f kN (%+.2f %%)\n",
-                  c.name, beta * a, at_support ? "above support" : "mid-span", 1e3 * wz, 1e3 * wd,
-                  100.0 * (wz / wd - 1.0), 1e-3 * Mz, 1e-3 * Md, 100.0 * (Mz / Md - 1.0), 1e-3 * Rz, 1e-3 * Rd,
-                  100.0 * (Rz / Rd - 1.0));
-      const std::string tag = fmt::format("{}_{}", c.k_d == kSupportStiffness ? "caseA" : "caseB",
-                                          at_support ? "support" : "midspan");
+      std::printf(
+          "  %s, beta*a = %.3f, load %s: w0 %.4f vs %.4f mm (%+.2f %%), M0 %.3f vs %.3f kN m (%+.2f %%), "
+          "max seat load %.2f vs %.2f kN (%+.2f %%)\n",
+          c.name, beta * a, at_support ? "above support" : "mid-span", 1e3 * wz, 1e3 * wd, 100.0 * (wz / wd - 1.0),
+          1e-3 * Mz, 1e-3 * Md, 100.0 * (Mz / Md - 1.0), 1e-3 * Rz, 1e-3 * Rd, 100.0 * (Rz / Rd - 1.0));
+      const std::string tag =
+          fmt::format("{}_{}", c.k_d == kSupportStiffness ? "caseA" : "caseB", at_support ? "support" : "midspan");
       RecordProperty(tag + "_dw0_percent", fmt::format("{:+.2f}", 100.0 * (wz / wd - 1.0)));
       RecordProperty(tag + "_dM0_percent", fmt::format("{:+.2f}", 100.0 * (Mz / Md - 1.0)));
       EXPECT_TRUE(std::isfinite(wd) && std::isfinite(Md));
@@ -507,9 +506,10 @@ TEST(WinklerBeam, WorkedExampleNumbersAreReproduced) {
   EXPECT_NEAR(1e-3 * WinklerMoment(0.0, k, EI, Q), 19.18, 0.005 * s);
   EXPECT_NEAR(1e-3 * k * a * WinklerDeflection(0.0, k, EI, Q), 39.1, 0.05 * s);
   EXPECT_NEAR(3.0 * kPi / 4.0 / beta, 1.808, 0.0005 * s);  // first zero of w: βx = 3π/4
-  EXPECT_NEAR(WinklerDeflection(3.0 * kPi / 4.0 / beta, k, EI, Q), 0.0, kAnalyticTol * s * WinklerDeflection(0.0, k, EI, Q));
-  EXPECT_NEAR(std::pow(4.0 * k * EI / (m * m), 0.25), 848.0, 0.5 * s);       // v_cr, rail mass only
-  EXPECT_NEAR(kPi / (2.0 * a * a) * std::sqrt(EI / m), 1420.0, 0.5 * s);      // f_pp
+  EXPECT_NEAR(WinklerDeflection(3.0 * kPi / 4.0 / beta, k, EI, Q), 0.0,
+              kAnalyticTol * s * WinklerDeflection(0.0, k, EI, Q));
+  EXPECT_NEAR(std::pow(4.0 * k * EI / (m * m), 0.25), 848.0, 0.5 * s);    // v_cr, rail mass only
+  EXPECT_NEAR(kPi / (2.0 * a * a) * std::sqrt(EI / m), 1420.0, 0.5 * s);  // f_pp
 }
 
 }  // namespace

@@ -32,9 +32,7 @@ Eigen::Matrix<double, N, 1> RandomVector(std::mt19937* gen) {
   return v;
 }
 
-Mat3 SkewFrame() {
-  return Eigen::AngleAxisd(0.7, Vec3(0.3, -1.0, 0.5).normalized()).toRotationMatrix();
-}
+Mat3 SkewFrame() { return Eigen::AngleAxisd(0.7, Vec3(0.3, -1.0, 0.5).normalized()).toRotationMatrix(); }
 
 /* A pad-like spring with distinct stiffnesses on all six axes, a rotated frame and offsets. */
 SpringElement MakeSpring(const Vec3& offset1, const Vec3& offset2) {

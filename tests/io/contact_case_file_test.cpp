@@ -21,19 +21,22 @@ std::string Case(const std::string& extra_contact = "", const std::string& wheel
   return "wheelset:\n"
          "  back_to_back_mm: 1360\n"
          "  wheels:\n"
-         "    left: {profile: S1002.csv, nominal_radius_mm: 460" + wheel_extra + "}\n"
+         "    left: {profile: S1002.csv, nominal_radius_mm: 460" +
+         wheel_extra +
+         "}\n"
          "track:\n"
          "  gauge_mm: 1435\n"
          "  rails:\n"
          "    left: {profile: 60E1.csv, inclination: \"1:40\"}\n"
          "contact:\n"
-         "  friction: 0.3\n" + extra_contact;
+         "  friction: 0.3\n" +
+         extra_contact;
 }
 
 TEST(ContactCaseFile, ShippedExamplesLoad) {
-  for (const char* f : {"/contact-manchester-a22/case.yaml", "/contact-manchester-a22/case_simpack.yaml",
-                        "/contact-en15302/a_a_a_920_920.yaml", "/contact-en15302/a_a_a_920_918.yaml",
-                        "/contact-en15302/a_b_a.yaml"}) {
+  for (const char* f :
+       {"/contact-manchester-a22/case.yaml", "/contact-manchester-a22/case_simpack.yaml",
+        "/contact-en15302/a_a_a_920_920.yaml", "/contact-en15302/a_a_a_920_918.yaml", "/contact-en15302/a_b_a.yaml"}) {
     Diagnostics d;
     const ContactCaseSpec s = LoadContactCase(Examples() + f, {}, &d);
     EXPECT_FALSE(d.has_errors()) << f << "\n" << d.Format();
@@ -42,8 +45,8 @@ TEST(ContactCaseFile, ShippedExamplesLoad) {
 }
 
 TEST(ContactCaseFile, EchoOfEveryShippedCaseReadsBackAsTheSameCase) {
-  for (const char* f : {"/contact-manchester-a22/case.yaml", "/contact-en15302/a_b_a.yaml", "/alfa-pendular/contact.yaml",
-                        "/manchester-vehicle1/contact.yaml"}) {
+  for (const char* f : {"/contact-manchester-a22/case.yaml", "/contact-en15302/a_b_a.yaml",
+                        "/alfa-pendular/contact.yaml", "/manchester-vehicle1/contact.yaml"}) {
     SCOPED_TRACE(f);
     Diagnostics d;
     const ContactCaseSpec first = LoadContactCase(Examples() + f, {}, &d);
@@ -93,9 +96,9 @@ TEST(ContactCaseFile, BadEnumAndNumberCiteTheirLine) {
 
 TEST(ContactCaseFile, NormalModelAndItsParametersAreReadAndChecked) {
   Diagnostics d;
-  const ContactCaseSpec s = ParseContactCase(
-      Case("  normal_model: kik_piotrowski\n  kik_piotrowski: {epsilon: 0.5, strips: 24}\n"), "case.yaml", Profiles(), {},
-      &d);
+  const ContactCaseSpec s =
+      ParseContactCase(Case("  normal_model: kik_piotrowski\n  kik_piotrowski: {epsilon: 0.5, strips: 24}\n"),
+                       "case.yaml", Profiles(), {}, &d);
   ASSERT_FALSE(d.has_errors()) << d.Format();
   EXPECT_EQ(s.parameters.normal_model, contact::NormalModel::kKikPiotrowski);
   EXPECT_DOUBLE_EQ(s.parameters.kik_piotrowski.epsilon, 0.5);
@@ -116,7 +119,8 @@ TEST(ContactCaseFile, NormalModelAndItsParametersAreReadAndChecked) {
 TEST(ContactCaseFile, MissingProfileFileIsReportedAtItsKey) {
   Diagnostics d;
   ParseContactCase(Case(), "case.yaml", "/no/such/dir", {}, &d);
-  EXPECT_NE(d.Format().find("case.yaml:4:21: error: wheelset.wheels.left.profile: expected an existing file, got 'S1002.csv' (resolved to '/no/such/dir/S1002.csv')"),
+  EXPECT_NE(d.Format().find("case.yaml:4:21: error: wheelset.wheels.left.profile: expected an existing file, got "
+                            "'S1002.csv' (resolved to '/no/such/dir/S1002.csv')"),
             std::string::npos)
       << d.Format();
 }
@@ -125,10 +129,12 @@ TEST(ContactCaseFile, BadProfileFileCitesTheProfileLine) {
   const auto dir = std::filesystem::temp_directory_path() / "ferro_contact_case_test";
   std::filesystem::create_directories(dir);
   std::ofstream(dir / "S1002.csv") << "y_mm,z_mm\n-70,-9\n-60,-20\n-50,-25\n-50,-25\n-40,-10\n0,0\n";
-  std::filesystem::copy_file(Profiles() + "/60E1.csv", dir / "60E1.csv", std::filesystem::copy_options::overwrite_existing);
+  std::filesystem::copy_file(Profiles() + "/60E1.csv", dir / "60E1.csv",
+                             std::filesystem::copy_options::overwrite_existing);
   Diagnostics d;
   ParseContactCase(Case(), "case.yaml", dir.string(), {}, &d);
-  EXPECT_NE(d.Format().find("S1002.csv:5:1: warning: profile: point 4 duplicates the point before it"), std::string::npos)
+  EXPECT_NE(d.Format().find("S1002.csv:5:1: warning: profile: point 4 duplicates the point before it"),
+            std::string::npos)
       << d.Format();
   std::ofstream(dir / "S1002.csv") << "y_mm,z_mm\n-70,-9\n-60,-20\n";
   Diagnostics d2;
@@ -147,7 +153,9 @@ TEST(ContactCaseFile, SetOverridesAreAppliedAndLocated) {
   Diagnostics d2;
   ParseContactCase(Case(), "case.yaml", Profiles(), {{"track.gauge", "1.437"}}, &d2);
   EXPECT_NE(d2.Format().find("<--set>"), std::string::npos) << d2.Format();
-  EXPECT_NE(d2.Format().find("track: unknown key 'gauge'; expected one of {gauge_mm, gauge_depth_mm, rails}"), std::string::npos) << d2.Format();
+  EXPECT_NE(d2.Format().find("track: unknown key 'gauge'; expected one of {gauge_mm, gauge_depth_mm, rails}"),
+            std::string::npos)
+      << d2.Format();
 }
 
 TEST(ContactCaseFile, StepsTooSmallForTheirRangeAreRefusedAtTheirKey) {
@@ -164,15 +172,15 @@ TEST(ContactCaseFile, StepsTooSmallForTheirRangeAreRefusedAtTheirKey) {
       "  lateral_step_mm: 1e-12\n"
       "  amplitudes_mm: {from: 3, to: 1, step: 1e-9}\n";
   Diagnostics d;
-  ParseContactCase(Case() + sweep + conicity, "case.yaml", Profiles(),
-                   {{"contact.fastsim.nx", "100000"}}, &d);
+  ParseContactCase(Case() + sweep + conicity, "case.yaml", Profiles(), {{"contact.fastsim.nx", "100000"}}, &d);
   const std::string m = d.Format();
   EXPECT_NE(m.find("case.yaml:14:39: error: sweep.lateral_mm.step: expected at most 100000 sweep steps, got 1e+10 "
                    "(10 mm in steps of 1e-09 mm); make the step larger"),
             std::string::npos)
       << m;
-  EXPECT_NE(m.find("case.yaml:17:20: error: conicity.lateral_step_mm: expected at most 100000 Δr(y) points on each side"),
-            std::string::npos)
+  EXPECT_NE(
+      m.find("case.yaml:17:20: error: conicity.lateral_step_mm: expected at most 100000 Δr(y) points on each side"),
+      std::string::npos)
       << m;
   EXPECT_NE(m.find("conicity.amplitudes_mm.from: expected from <= to (1 mm), got 3 mm"), std::string::npos) << m;
   EXPECT_NE(m.find("contact.fastsim.nx: expected an integer"), std::string::npos) << m;

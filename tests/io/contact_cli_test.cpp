@@ -29,9 +29,7 @@ std::string Manchester() { return std::string(FERRO_EXAMPLES_DIR) + "/contact-ma
 
 class ContactCli : public ::testing::Test {
  protected:
-  void SetUp() override {
-    ASSERT_TRUE(fs::exists(Ferro())) << "ferro not built: " << Ferro();
-  }
+  void SetUp() override { ASSERT_TRUE(fs::exists(Ferro())) << "ferro not built: " << Ferro(); }
 };
 
 TEST_F(ContactCli, HelpExplainsEveryOption) {
@@ -67,7 +65,8 @@ TEST_F(ContactCli, BadInputExitsWithTwoAndCitesTheLine) {
   EXPECT_NE(r.output.find("bad.yaml:"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("unknown key 'fricton' (did you mean 'friction'?)"), std::string::npos) << r.output;
   // A gauge that cannot seat the wheelset.
-  const RunResult s = RunFerro("contact " + Manchester() + " --out " + (dir / "out").string() + " --set track.gauge_mm=1400");
+  const RunResult s =
+      RunFerro("contact " + Manchester() + " --out " + (dir / "out").string() + " --set track.gauge_mm=1400");
   EXPECT_EQ(s.exit_code, 2) << s.output;
   EXPECT_NE(s.output.find("the wheelset cannot be seated"), std::string::npos) << s.output;
   EXPECT_EQ(RunFerro("contact " + Manchester()).exit_code, 2);  // --out missing

@@ -138,8 +138,8 @@ TEST(MbsModelFile, ResolvedEchoReadsBackToTheSameModel) {
 
 TEST(MbsModelFile, SetOverridesApplyBeforeReading) {
   Diagnostics d;
-  const MbsSpec spec = ParseMbsModel(kBase, "model.yaml", "",
-                                     {{"bodies[1].mass", "3.5"}, {"simulation.method", "bdf"}}, &d);
+  const MbsSpec spec =
+      ParseMbsModel(kBase, "model.yaml", "", {{"bodies[1].mass", "3.5"}, {"simulation.method", "bdf"}}, &d);
   ASSERT_FALSE(d.has_errors()) << d.Format();
   EXPECT_DOUBLE_EQ(spec.model.bodies[1].mass, 3.5);
   EXPECT_EQ(spec.simulation.method, mb::SimulationConfig::Method::kBdf);
@@ -149,8 +149,8 @@ TEST(MbsModelFile, SetOverridesApplyBeforeReading) {
 }
 
 TEST(MbsModelFile, OrientationAsMatrixAndEulerParameters) {
-  const std::string m = Replace(kBase, "orientation: {rpy_deg: [0, 0, 90]}",
-                                "orientation: {matrix: [[0, -1, 0], [1, 0, 0], [0, 0, 1]]}");
+  const std::string m =
+      Replace(kBase, "orientation: {rpy_deg: [0, 0, 90]}", "orientation: {matrix: [[0, -1, 0], [1, 0, 0], [0, 0, 1]]}");
   const std::string e = Replace(kBase, "orientation: {rpy_deg: [0, 0, 90]}",
                                 "orientation: {euler_parameters: [0.70710678118654752, 0, 0, 0.70710678118654752]}");
   for (const std::string& text : {m, e}) {
@@ -193,7 +193,8 @@ TEST(MbsModelFileErrors, RedundantJoint) {
     at: [0, 0, 0]
     axis: [0, 1, 0]
 force_elements:)");
-  ExpectError(text, "- name: pivot_twice", "joints.pivot_twice: 5 of the 5 equations of this revolute joint repeat constraints");
+  ExpectError(text, "- name: pivot_twice",
+              "joints.pivot_twice: 5 of the 5 equations of this revolute joint repeat constraints");
 }
 
 TEST(MbsModelFileErrors, SubsystemUsedButNotDefined) {
@@ -202,15 +203,21 @@ TEST(MbsModelFileErrors, SubsystemUsedButNotDefined) {
 instances:
   - {name: front, subsystem: bogei}
 joints:)");
-  ExpectError(text, "subsystem: bogei", "instances[0].subsystem: subsystem 'bogei' is not defined; expected one of {bogie}; hint: did you mean 'bogie'?");
+  ExpectError(
+      text, "subsystem: bogei",
+      "instances[0].subsystem: subsystem 'bogei' is not defined; expected one of {bogie}; hint: did you mean 'bogie'?");
 }
 
 TEST(MbsModelFileErrors, WrongTypesAndUnknownKeys) {
-  ExpectError(Replace(kBase, "mass: 2.0", "mass: heavy"), "mass: heavy", "bodies[0].mass: expected a mass in kg > 0, got 'heavy'");
-  ExpectError(Replace(kBase, "mass: 2.0", "mass: -2.0"), "mass: -2.0", "bodies[0].mass: expected a mass in kg > 0, got '-2.0'");
+  ExpectError(Replace(kBase, "mass: 2.0", "mass: heavy"), "mass: heavy",
+              "bodies[0].mass: expected a mass in kg > 0, got 'heavy'");
+  ExpectError(Replace(kBase, "mass: 2.0", "mass: -2.0"), "mass: -2.0",
+              "bodies[0].mass: expected a mass in kg > 0, got '-2.0'");
   ExpectError(Replace(kBase, "type: revolute", "type: revolut"), "type: revolut", "hint: did you mean 'revolute'?");
-  ExpectError(Replace(kBase, "stiffness: 100", "stifness: 100"), "stifness: 100", "unknown key 'stifness' (did you mean 'stiffness'?)");
-  ExpectError(Replace(kBase, "axis: [0, 1, 0]", "axis: [0, 1]"), "axis: [0, 1]", "joints[0].axis: expected a list of 3 numbers");
+  ExpectError(Replace(kBase, "stiffness: 100", "stifness: 100"), "stifness: 100",
+              "unknown key 'stifness' (did you mean 'stiffness'?)");
+  ExpectError(Replace(kBase, "axis: [0, 1, 0]", "axis: [0, 1]"), "axis: [0, 1]",
+              "joints[0].axis: expected a list of 3 numbers");
   ExpectError(Replace(kBase, "    axis: [0, 1, 0]\n", ""), "- name: pivot", "missing required key 'axis'");
 }
 
@@ -233,16 +240,19 @@ TEST(MbsModelFileErrors, KeysOfAnotherElementOrJointType) {
 }
 
 TEST(MbsModelFileErrors, OrientationFormsTablesAndSeriesSprings) {
-  ExpectError(Replace(kBase, "orientation: {rpy_deg: [0, 0, 90]}", "orientation: {rpy_deg: [0, 0, 90], rpy: [0, 0, 1]}"),
-              "orientation: {rpy_deg", "bodies[1].orientation: expected exactly one of {rpy_deg, rpy, matrix, "
-              "euler_parameters}, got {rpy_deg, rpy}");
+  ExpectError(
+      Replace(kBase, "orientation: {rpy_deg: [0, 0, 90]}", "orientation: {rpy_deg: [0, 0, 90], rpy: [0, 0, 1]}"),
+      "orientation: {rpy_deg",
+      "bodies[1].orientation: expected exactly one of {rpy_deg, rpy, matrix, "
+      "euler_parameters}, got {rpy_deg, rpy}");
   ExpectError(Replace(kBase, "orientation: {rpy_deg: [0, 0, 90]}", "orientation: {euler_parameters: [1, 0, 0, 0.1]}"),
               "euler_parameters:", "bodies[1].orientation.euler_parameters: expected unit Euler parameters");
   const std::string table = Replace(kBase, "stiffness: 100", "force_table: [[0, 0], [0.1, 10],\n      [0.05, 20]]");
-  ExpectError(table, "[0.05, 20]", "force_elements[0].force_table[2]: expected the first column to increase strictly, "
+  ExpectError(table, "[0.05, 20]",
+              "force_elements[0].force_table[2]: expected the first column to increase strictly, "
               "got 0.05 after 0.1");
-  ExpectError(Replace(kBase, "stiffness: 100", "stiffness: 100\n    force_table: [[0, 0], [1, 5]]"), "force_table:",
-              "force_elements[0].force_table: give either 'stiffness' or 'force_table', not both");
+  ExpectError(Replace(kBase, "stiffness: 100", "stiffness: 100\n    force_table: [[0, 0], [1, 5]]"),
+              "force_table:", "force_elements[0].force_table: give either 'stiffness' or 'force_table', not both");
   ExpectError(Replace(kBase, "type: spring_damper", "type: series_spring"), "- name: spring",
               "force_elements[0].stiffness: 'stiffness' is not a key of a series_spring element");
   ExpectError(Replace(Replace(kBase, "type: spring_damper", "type: series_spring"), "stiffness: 100", "damping: 3"),
@@ -252,8 +262,9 @@ TEST(MbsModelFileErrors, OrientationFormsTablesAndSeriesSprings) {
 }
 
 TEST(MbsModelFile, InertiaAndBushingCoefficientsAsMaps) {
-  const std::string text = Replace(Replace(kBase, "inertia: [0.1, 0.2, 0.25]", "inertia: {ixx: 0.1, iyy: 0.2, izz: 0.25, ixy: 0.01}"),
-                                   "force_elements:\n", R"(force_elements:
+  const std::string text =
+      Replace(Replace(kBase, "inertia: [0.1, 0.2, 0.25]", "inertia: {ixx: 0.1, iyy: 0.2, izz: 0.25, ixy: 0.01}"),
+              "force_elements:\n", R"(force_elements:
   - {name: mount, type: bushing, body_i: ground, body_j: bob, at: [1, 0, 0], stiffness: {z: 5e5, rz: 10}, damping: [1, 2, 3, 4, 5, 6]}
 )");
   Diagnostics d;
@@ -328,7 +339,8 @@ force_elements:
   /* The right instance is turned by 180°: its joint axis is −y in the world. */
   EXPECT_NEAR((spec.model.joints[1].frame_i.R_BF.col(2) - Vec3(0, -1, 0)).norm(), 0.0, kTol * ferro::test::TolScale());
   /* An error inside the subsystem file cites that file. */
-  WriteFile(dir / "parts" / "wheel.yaml", "bodies:\n  - {name: hub, mass: 5, inertia: [0.2, 0.3, 0.2], positon: [0, 0, 0]}\n");
+  WriteFile(dir / "parts" / "wheel.yaml",
+            "bodies:\n  - {name: hub, mass: 5, inertia: [0.2, 0.3, 0.2], positon: [0, 0, 0]}\n");
   Diagnostics d2;
   LoadMbsModel(main.string(), {}, &d2);
   EXPECT_NE(d2.Format().find("wheel.yaml:2:"), std::string::npos) << d2.Format();
@@ -339,10 +351,12 @@ force_elements:
   LoadMbsModel(main.string(), {}, &d3);
   EXPECT_EQ(d3.error_count(), 1) << d3.Format();
   EXPECT_NE(d3.Format().find("car.yaml:2:17: error: subsystems.wheel.file: cannot read the subsystem file"),
-            std::string::npos) << d3.Format();
+            std::string::npos)
+      << d3.Format();
   /* A subsystem that includes itself, through another file. */
-  WriteFile(dir / "parts" / "wheel.yaml", "subsystems: {car: {file: ../car.yaml}}\ninstances:\n  - {name: again, subsystem: car}\n"
-                                          "bodies:\n  - {name: hub, mass: 5, inertia: [0.2, 0.3, 0.2]}\n");
+  WriteFile(dir / "parts" / "wheel.yaml",
+            "subsystems: {car: {file: ../car.yaml}}\ninstances:\n  - {name: again, subsystem: car}\n"
+            "bodies:\n  - {name: hub, mass: 5, inertia: [0.2, 0.3, 0.2]}\n");
   Diagnostics d4;
   LoadMbsModel(main.string(), {}, &d4);
   EXPECT_NE(d4.Format().find("wheel.yaml:3:30: error: instances[0].subsystem: subsystem 'car' ("), std::string::npos)

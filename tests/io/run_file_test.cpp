@@ -61,18 +61,21 @@ TEST(RunFile, RailBodyNoneAndRunOnAsOneWord) {
 
 TEST(RunFile, ProblemsAreAllReportedAtTheirLines) {
   Diagnostics d;
-  Parse("vehicle: {model: no-such.yaml, wheelsets: []}\n"
-        "contact: contact.yaml\n"
-        "track: {model: ../track-validation/track.yaml, extent: partial}\n"
-        "run: {speed_kmh: 90, duration: 2, start_s: 30, skip_time: 5, duratoin: 3}\n",
-        &d);
+  Parse(
+      "vehicle: {model: no-such.yaml, wheelsets: []}\n"
+      "contact: contact.yaml\n"
+      "track: {model: ../track-validation/track.yaml, extent: partial}\n"
+      "run: {speed_kmh: 90, duration: 2, start_s: 30, skip_time: 5, duratoin: 3}\n",
+      &d);
   const std::string all = d.Format();
   EXPECT_EQ(d.error_count(), 5) << all;
   EXPECT_NE(all.find("test-run.yaml:1:18: error: vehicle.model: expected an existing file, got 'no-such.yaml'"),
-            std::string::npos) << all;
+            std::string::npos)
+      << all;
   EXPECT_NE(all.find("vehicle.wheelsets: expected a list of 1 to"), std::string::npos) << all;
   EXPECT_NE(all.find("test-run.yaml:3:56: error: track.extent: expected one of {window, whole}, got 'partial'"),
-            std::string::npos) << all;
+            std::string::npos)
+      << all;
   EXPECT_NE(all.find("run.skip_time: expected a skip time below the duration 2 s, got 5 s"), std::string::npos) << all;
   EXPECT_NE(all.find("unknown key 'duratoin' (did you mean 'duration'?)"), std::string::npos) << all;
 }
@@ -80,8 +83,10 @@ TEST(RunFile, ProblemsAreAllReportedAtTheirLines) {
 TEST(RunFile, OverridesIntoTheNamedFilesAreHandedOnToThem) {
   Diagnostics d;
   const RunFileSpec spec = Parse(kMinimal, &d,
-                                 {{"contact.contact.friction", "0.2"}, {"track.model.rail_types.UIC60.E", "2e11"},
-                                  {"vehicle.model.gravity", "[0, 0, -9.8]"}, {"run.speed_kmh", "120"}});
+                                 {{"contact.contact.friction", "0.2"},
+                                  {"track.model.rail_types.UIC60.E", "2e11"},
+                                  {"vehicle.model.gravity", "[0, 0, -9.8]"},
+                                  {"run.speed_kmh", "120"}});
   ASSERT_FALSE(d.has_errors()) << d.Format();
   EXPECT_EQ(spec.run.speed, 120.0 / 3.6);
   ASSERT_EQ(spec.contact_overrides.size(), 1u);
@@ -94,10 +99,11 @@ TEST(RunFile, OverridesIntoTheNamedFilesAreHandedOnToThem) {
 
 TEST(RunFile, AWheelsetThatIsNotABodyIsCitedAtItsLine) {
   Diagnostics d;
-  const RunFileSpec spec = Parse("vehicle:\n  model: vehicle.yaml\n  wheelsets: [bogie_front.wheelset_front, nope]\n"
-                                 "contact: contact.yaml\ntrack: {model: ../track-validation/track.yaml, run_on: rigid}\n"
-                                 "run: {speed_kmh: 90, duration: 2, start_s: 30}\n",
-                                 &d);
+  const RunFileSpec spec = Parse(
+      "vehicle:\n  model: vehicle.yaml\n  wheelsets: [bogie_front.wheelset_front, nope]\n"
+      "contact: contact.yaml\ntrack: {model: ../track-validation/track.yaml, run_on: rigid}\n"
+      "run: {speed_kmh: 90, duration: 2, start_s: 30}\n",
+      &d);
   ASSERT_FALSE(d.has_errors()) << d.Format();
   BuildCoupledModel(spec, &d);
   EXPECT_NE(d.Format().find("test-run.yaml:3:43: error: vehicle.wheelsets[1]: expected a body of"), std::string::npos)
@@ -106,11 +112,12 @@ TEST(RunFile, AWheelsetThatIsNotABodyIsCitedAtItsLine) {
 
 TEST(RunFile, ABogieFrameThatIsNotABodyIsCitedAtItsLine) {
   Diagnostics d;
-  const RunFileSpec spec = Parse("vehicle:\n  model: vehicle.yaml\n  wheelsets: [bogie_front.wheelset_front]\n"
-                                 "  bogie_frames: [bogie_front.frame, bogie_rear.fram]\n"
-                                 "contact: contact.yaml\ntrack: {model: ../track-validation/track.yaml, run_on: rigid}\n"
-                                 "run: {speed_kmh: 90, duration: 2, start_s: 30}\n",
-                                 &d);
+  const RunFileSpec spec = Parse(
+      "vehicle:\n  model: vehicle.yaml\n  wheelsets: [bogie_front.wheelset_front]\n"
+      "  bogie_frames: [bogie_front.frame, bogie_rear.fram]\n"
+      "contact: contact.yaml\ntrack: {model: ../track-validation/track.yaml, run_on: rigid}\n"
+      "run: {speed_kmh: 90, duration: 2, start_s: 30}\n",
+      &d);
   ASSERT_FALSE(d.has_errors()) << d.Format();
   BuildCoupledModel(spec, &d);
   EXPECT_NE(d.Format().find("test-run.yaml:4:37: error: vehicle.bogie_frames[1]: expected a body of"),
@@ -121,10 +128,11 @@ TEST(RunFile, ABogieFrameThatIsNotABodyIsCitedAtItsLine) {
 
 TEST(RunFile, AFloorHeightOutOfRangeIsCitedAtItsLine) {
   Diagnostics d;
-  Parse("vehicle:\n  model: vehicle.yaml\n  wheelsets: [bogie_front.wheelset_front]\n  floor_height: -1\n"
-        "contact: contact.yaml\ntrack: {model: ../track-validation/track.yaml, run_on: rigid}\n"
-        "run: {speed_kmh: 90, duration: 2, start_s: 30}\n",
-        &d);
+  Parse(
+      "vehicle:\n  model: vehicle.yaml\n  wheelsets: [bogie_front.wheelset_front]\n  floor_height: -1\n"
+      "contact: contact.yaml\ntrack: {model: ../track-validation/track.yaml, run_on: rigid}\n"
+      "run: {speed_kmh: 90, duration: 2, start_s: 30}\n",
+      &d);
   EXPECT_NE(d.Format().find("test-run.yaml:4:17: error: vehicle.floor_height:"), std::string::npos) << d.Format();
 }
 

@@ -57,7 +57,6 @@ Parsed Parse(const std::string& yaml, const std::vector<schema::Override>& overr
   return p;
 }
 
-
 TEST(TrackAlignmentFile, ValidAlignmentBuildsTheGeneratorsTablesAndATrack) {
   const Parsed p = Parse(Base());
   ASSERT_TRUE(Errors(p.diagnostics).empty()) << p.diagnostics.Format();
@@ -90,8 +89,9 @@ TEST(TrackAlignmentFile, ResolvedEchoRoundTripsAndSetReachesAlignmentKeys) {
   const std::string text = FormatResolvedTrackModel(p.spec);
   EXPECT_NE(text.find("  alignment:\n"), std::string::npos) << text;
   EXPECT_NE(text.find("      - type: arc\n        length: 6\n        radius: 500\n"), std::string::npos) << text;
-  EXPECT_NE(text.find("      - from: 2\n        to: 6\n        start_mm: 0\n        end_mm: 8\n        shape: linear\n"),
-            std::string::npos)
+  EXPECT_NE(
+      text.find("      - from: 2\n        to: 6\n        start_mm: 0\n        end_mm: 8\n        shape: linear\n"),
+      std::string::npos)
       << text;
   const Parsed again = Parse(text);
   ASSERT_FALSE(again.diagnostics.has_errors()) << again.diagnostics.Format();
@@ -138,7 +138,8 @@ TEST(TrackAlignmentFile, BadAlignmentsAreReportedWithLineKeyExpectedAndGot) {
        "test.yaml:8:9: error: geometry.alignment.horizontal[1].end_radius: the transition does not join the next "
        "element continuously (a curvature jump where a transition is required); expected curvature 0.002 1/m "
        "(radius 500 m), got 0.0025 1/m (radius 400 m)"},
-      {"cant beyond 200 mm", "{from: 6, to: 12, cant_mm: 8}", "{from: 6, to: 12, cant_mm: 8}\n      - {from: 12, to: 12.5, cant_mm: 1}",
+      {"cant beyond 200 mm", "{from: 6, to: 12, cant_mm: 8}",
+       "{from: 6, to: 12, cant_mm: 8}\n      - {from: 12, to: 12.5, cant_mm: 1}",
        "test.yaml:13:9: error: geometry.alignment.cant[2]: the range is off the alignment"},
       {"cant too large", "start_mm: 0, end_mm: 8}\n      - {from: 6, to: 12, cant_mm: 8}",
        "start_mm: 0, end_mm: 8}\n      - {from: 6, to: 12, start_mm: 8, end_mm: 210}",
@@ -243,8 +244,9 @@ TEST(TrackAlignmentFile, IrregularitiesSectionIsParsedEchoedAndChecked) {
 // sigma_D1_mm sets the scale so that the spectral σ of the vertical profile in D1 (3–25 m ∩ the
 // spec's band) is the target; it is echoed as given, and it excludes scale (file:line:col, key).
 TEST(TrackAlignmentFile, SigmaD1SetsTheScaleAndExcludesScale) {
-  const std::string item = "    - {spectrum: fra, fra_class: 4, components: [vertical_profile, alignment], "
-                           "wavelength_min: 1, wavelength_max: 60, seed: 3, sample_spacing: 0.25, sigma_D1_mm: 1.5}\n";
+  const std::string item =
+      "    - {spectrum: fra, fra_class: 4, components: [vertical_profile, alignment], "
+      "wavelength_min: 1, wavelength_max: 60, seed: 3, sample_spacing: 0.25, sigma_D1_mm: 1.5}\n";
   const std::string with = Base() + "irregularities:\n  taper_length: 2\n  synthetic:\n" + item;
   const Parsed p = Parse(with);
   ASSERT_FALSE(p.diagnostics.has_errors()) << p.diagnostics.Format();
@@ -289,7 +291,8 @@ TEST(TrackAlignmentFile, FerroCheckExitsWithCode2OnABadAlignmentAndAcceptsTheExa
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("bad.yaml:12:9: error: geometry.alignment.cant[1]: the cant jumps"), std::string::npos)
       << r.output;
-  const test::RunResult ok = test::RunFerro("check " + std::string(FERRO_SOURCE_DIR) + "/examples/track-curve/track.yaml");
+  const test::RunResult ok =
+      test::RunFerro("check " + std::string(FERRO_SOURCE_DIR) + "/examples/track-curve/track.yaml");
   EXPECT_EQ(ok.exit_code, 0) << ok.output;
 }
 

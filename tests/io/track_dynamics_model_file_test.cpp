@@ -52,7 +52,8 @@ std::vector<std::string> Warnings(const std::string& yaml, const std::vector<sch
   return testing::Warnings(d);
 }
 
-void ExpectOnlyError(const std::string& yaml, const std::string& expected, const std::vector<schema::Override>& o = {}) {
+void ExpectOnlyError(const std::string& yaml, const std::string& expected,
+                     const std::vector<schema::Override>& o = {}) {
   const auto errors = Errors(yaml, o);
   ASSERT_EQ(errors.size(), 1u) << (errors.empty() ? std::string("no error") : errors[0] + "\n" + errors.back());
   EXPECT_EQ(errors[0], expected);
@@ -106,8 +107,8 @@ TEST(TrackDynamicsModelFile, MassMatrixDefaultsToConsistentAndLumpedGivesADiagon
   const track::TrackSpec a = ParseTrackModel(Model(), "test.yaml", ".", {}, &d);
   ASSERT_FALSE(d.has_errors()) << d.Format();
   EXPECT_EQ(a.dynamic_analysis.mass_matrix, track::MassMatrixChoice::kConsistent);
-  const track::TrackSpec b =
-      ParseTrackModel(Edit(Model(), "  speed_kmh: 90", "  speed_kmh: 90\n  mass_matrix: lumped"), "test.yaml", ".", {}, &d);
+  const track::TrackSpec b = ParseTrackModel(Edit(Model(), "  speed_kmh: 90", "  speed_kmh: 90\n  mass_matrix: lumped"),
+                                             "test.yaml", ".", {}, &d);
   ASSERT_FALSE(d.has_errors()) << d.Format();
   ASSERT_EQ(b.dynamic_analysis.mass_matrix, track::MassMatrixChoice::kLumped);
   EXPECT_NE(FormatResolvedTrackModel(b).find("  mass_matrix: lumped\n"), std::string::npos);
@@ -177,9 +178,9 @@ TEST(TrackDynamicsModelFile, SetSchemeWarnsAboutTheLeftoverNewmarkKeys) {
 
 TEST(TrackDynamicsModelFile, SetOverrideOfSpeedAndTimeStep) {
   Diagnostics d;
-  const track::TrackSpec spec = ParseTrackModel(
-      Model(), "test.yaml", ".",
-      {{"dynamic_analysis.speed_kmh", "36"}, {"dynamic_analysis.integrator.time_step", "5e-5"}}, &d);
+  const track::TrackSpec spec =
+      ParseTrackModel(Model(), "test.yaml", ".",
+                      {{"dynamic_analysis.speed_kmh", "36"}, {"dynamic_analysis.integrator.time_step", "5e-5"}}, &d);
   ASSERT_FALSE(d.has_errors()) << d.Format();
   EXPECT_DOUBLE_EQ(spec.dynamic_analysis.speed, 10.0);
   EXPECT_EQ(spec.dynamic_analysis.integrator.time_step, 5e-5);
@@ -231,16 +232,16 @@ TEST(TrackDynamicsModelFileErrors, MovingLoadOffTheTrackCitesItsLine) {
 }
 
 TEST(TrackDynamicsModelFileErrors, MissingForceAndDuplicateName) {
-  const auto errors = Errors(Edit(Model(), "{name: wr, rail: right, s0: 3.0, force: [0, 0, -1.0e5]}",
-                                  "{name: wl, rail: right, s0: 3.0}"));
+  const auto errors = Errors(
+      Edit(Model(), "{name: wr, rail: right, s0: 3.0, force: [0, 0, -1.0e5]}", "{name: wl, rail: right, s0: 3.0}"));
   ASSERT_EQ(errors.size(), 2u);
   EXPECT_NE(errors[0].find("duplicate load name"), std::string::npos) << errors[0];
   EXPECT_NE(errors[1].find("missing required key 'force'"), std::string::npos) << errors[1];
 }
 
 TEST(TrackDynamicsModelFileErrors, NegativeDurationAndBadRail) {
-  const auto errors = Errors(Edit(Edit(Model(), "duration: 0.05", "duration: -1"), "{name: p, rail: left",
-                                  "{name: p, rail: middle"));
+  const auto errors =
+      Errors(Edit(Edit(Model(), "duration: 0.05", "duration: -1"), "{name: p, rail: left", "{name: p, rail: middle"));
   ASSERT_EQ(errors.size(), 2u);
   EXPECT_NE(errors[0].find("dynamic_analysis.duration: expected a duration in s > 0, got '-1'"), std::string::npos)
       << errors[0];
@@ -259,7 +260,8 @@ TEST(TrackDynamicsModelFileErrors, ReceptanceRangeInverted) {
 TEST(TrackDynamicsModelFileErrors, ModesNeedAPositiveCount) {
   const int line = LineOfDynamic("modes:");
   ExpectOnlyError(Edit(Model(), "num_modes: 5", "num_modes: 0"),
-                  "test.yaml:" + std::to_string(line) + ":20: error: modes.num_modes: expected an integer within [1, 1000], got '0'");
+                  "test.yaml:" + std::to_string(line) +
+                      ":20: error: modes.num_modes: expected an integer within [1, 1000], got '0'");
 }
 
 TEST(TrackDynamicsModelFileErrors, UnknownKeyFromSetIsAnError) {

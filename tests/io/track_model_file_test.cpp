@@ -168,8 +168,7 @@ void ExpectSameSpec(const TrackSpec& a, const TrackSpec& b) {
 }
 
 const std::string kExample = std::string(FERRO_EXAMPLES_DIR) + "/track-validation/track.yaml";
-const std::string kCurvedExample =
-    std::string(FERRO_EXAMPLES_DIR) + "/track-validation/curved-csv/track.yaml";
+const std::string kCurvedExample = std::string(FERRO_EXAMPLES_DIR) + "/track-validation/curved-csv/track.yaml";
 
 /* ======================================================================================== */
 /* The shipped example.                                                                     */
@@ -473,8 +472,7 @@ TEST(TrackModelFile, ResolvedEchoRefersToTheCsvFilesByAbsolutePath) {
   ASSERT_FALSE(d.has_errors()) << d.Format();
   const std::string text = FormatResolvedTrackModel(spec);
   const fs::path csv = fs::absolute(fs::path(kCurvedExample).parent_path() / "right_rail.csv");
-  EXPECT_NE(text.find("    right: \"" + csv.lexically_normal().string() + "\"\n"), std::string::npos)
-      << text;
+  EXPECT_NE(text.find("    right: \"" + csv.lexically_normal().string() + "\"\n"), std::string::npos) << text;
   // Parsed from another folder: the absolute paths still find the tables.
   Diagnostics d2;
   const TrackSpec again = ParseTrackModel(text, "echo.yaml", "/", {}, &d2);
@@ -498,8 +496,7 @@ TEST(TrackModelFile, ResolvedEchoWritesOtherGeometryInline) {
   spec.track_types[0].first_sleeper = 0.3;
   spec.static_loads[0].moment_T = Vec3(1.0, -2.0, 3.5);
   const std::string text = FormatResolvedTrackModel(spec);
-  EXPECT_NE(text.find("      - [6, 6, -0.75, 0.001, 1, 0, 0, 0, 1, 0, 0, 0, 1]"), std::string::npos)
-      << text;
+  EXPECT_NE(text.find("      - [6, 6, -0.75, 0.001, 1, 0, 0, 0, 1, 0, 0, 0, 1]"), std::string::npos) << text;
   const Parsed again = Parse(text);
   ASSERT_FALSE(again.diagnostics.has_errors()) << again.diagnostics.Format() << text;
   ExpectSameSpec(spec, again.spec);
@@ -511,19 +508,19 @@ TEST(TrackModelFile, ResolvedEchoWritesOtherGeometryInline) {
 
 TEST(TrackModelOverrides, SetExistingValues) {
   Diagnostics d;
-  const TrackSpec spec = LoadTrackModel(
-      kExample,
-      {{"rail_types.UIC60.E", "210e9"},
-       {"static_loads[0].s", "100"},
-       {"static_loads[1].force", "[0, 0, -1e5]"},
-       {"sleeper_geometries.A.mesh.middle_intermediate_nodes", "3"},
-       {"geometry.straight.length", "600"},
-       {"track_types[0].length", "600"},
-       {"damping", "{mode: global, stiffness_coefficient: 1e-4}"},
-       {"sleeper_types.Sleeper1.pad.damping", "{x: 0, y: 0, z: 0, rx: 0, ry: 0, rz: 0}"},
-       {"foundation_types.Foundation1.damping", "{traction: 0, rotational: 0, torsional: 0}"},
-       {"rail_types.UIC60.rayleigh", "{}"}},
-      &d);
+  const TrackSpec spec =
+      LoadTrackModel(kExample,
+                     {{"rail_types.UIC60.E", "210e9"},
+                      {"static_loads[0].s", "100"},
+                      {"static_loads[1].force", "[0, 0, -1e5]"},
+                      {"sleeper_geometries.A.mesh.middle_intermediate_nodes", "3"},
+                      {"geometry.straight.length", "600"},
+                      {"track_types[0].length", "600"},
+                      {"damping", "{mode: global, stiffness_coefficient: 1e-4}"},
+                      {"sleeper_types.Sleeper1.pad.damping", "{x: 0, y: 0, z: 0, rx: 0, ry: 0, rz: 0}"},
+                      {"foundation_types.Foundation1.damping", "{traction: 0, rotational: 0, torsional: 0}"},
+                      {"rail_types.UIC60.rayleigh", "{}"}},
+                     &d);
   ASSERT_FALSE(d.has_errors()) << d.Format();
   EXPECT_TRUE(d.items().empty()) << d.Format();
   EXPECT_EQ(spec.rail_types.at("UIC60").section.E, 210e9);
@@ -569,7 +566,8 @@ TEST(TrackModelOverrides, UnknownKeyIsAnErrorAtSet) {
 
 TEST(TrackModelOverrides, WrongValueIsAnErrorAtSet) {
   ExpectOnlyError(kBase,
-                  "<--set>: error: rail_types.R1.E: expected a Young's modulus in Pa within [100000000, 10000000000000], got '-1'; hint: moduli are in Pa: 210 GPa is 2.1e11",
+                  "<--set>: error: rail_types.R1.E: expected a Young's modulus in Pa within [100000000, "
+                  "10000000000000], got '-1'; hint: moduli are in Pa: 210 GPa is 2.1e11",
                   {{"rail_types.R1.E", "-1"}});
 }
 
@@ -626,8 +624,7 @@ TEST(TrackModelErrors, TopLevelNotAMap) {
   const Parsed p = Parse("- a\n- b\n");
   const std::vector<std::string> errors = Errors(p.diagnostics);
   ASSERT_EQ(errors.size(), 1u) << p.diagnostics.Format();
-  EXPECT_EQ(errors[0].rfind("test.yaml:1:1: error: expected a map with keys {name, description, ", 0), 0u)
-      << errors[0];
+  EXPECT_EQ(errors[0].rfind("test.yaml:1:1: error: expected a map with keys {name, description, ", 0), 0u) << errors[0];
 }
 
 TEST(TrackModelErrors, UnknownKeyWithDidYouMean) {
@@ -665,8 +662,9 @@ TEST(TrackModelErrors, MissingTopLevelSection) {
   const Parsed p = Parse(Edit(kBase, "foundation_types:\n  F1:\n", "foundation_typesX:\n  F1:\n"));
   const std::vector<std::string> errors = Errors(p.diagnostics);
   ASSERT_EQ(errors.size(), 2u) << p.diagnostics.Format();
-  EXPECT_EQ(errors[0], "test.yaml:32:1: error: unknown key 'foundation_typesX' (did you mean "
-                       "'foundation_types'?)");
+  EXPECT_EQ(errors[0],
+            "test.yaml:32:1: error: unknown key 'foundation_typesX' (did you mean "
+            "'foundation_types'?)");
   // A file-level problem is cited at the file's first line.
   EXPECT_EQ(errors[1], "test.yaml:1:1: error: missing required key 'foundation_types'");
 }
@@ -680,28 +678,34 @@ TEST(TrackModelErrors, DuplicateKey) {
 
 TEST(TrackModelErrors, StringWhereNumberExpected) {
   ExpectOnlyError(Edit(kBase, "    E: 2.0e11", "    E: steel"),
-                  "test.yaml:8:8: error: rail_types.R1.E: expected a Young's modulus in Pa within [100000000, 10000000000000], got 'steel'");
+                  "test.yaml:8:8: error: rail_types.R1.E: expected a Young's modulus in Pa within [100000000, "
+                  "10000000000000], got 'steel'");
 }
 
 TEST(TrackModelErrors, QuotedNumberIsAString) {
   ExpectOnlyError(Edit(kBase, "    E: 2.0e11", "    E: \"2.0e11\""),
-                  "test.yaml:8:8: error: rail_types.R1.E: expected a Young's modulus in Pa within [100000000, 10000000000000], got the "
+                  "test.yaml:8:8: error: rail_types.R1.E: expected a Young's modulus in Pa within [100000000, "
+                  "10000000000000], got the "
                   "string \"2.0e11\"; hint: remove the quotes");
 }
 
 TEST(TrackModelErrors, NullWhereNumberExpected) {
   ExpectOnlyError(Edit(kBase, "    E: 2.0e11", "    E:"),
-                  "test.yaml:8:5: error: rail_types.R1.E: expected a Young's modulus in Pa within [100000000, 10000000000000], got nothing "
+                  "test.yaml:8:5: error: rail_types.R1.E: expected a Young's modulus in Pa within [100000000, "
+                  "10000000000000], got nothing "
                   "(null)");
 }
 
 TEST(TrackModelErrors, NonFiniteNumber) {
   ExpectOnlyError(Edit(kBase, "    E: 2.0e11", "    E: .inf"),
-                  "test.yaml:8:8: error: rail_types.R1.E: expected a Young's modulus in Pa within [100000000, 10000000000000], got '.inf'");
+                  "test.yaml:8:8: error: rail_types.R1.E: expected a Young's modulus in Pa within [100000000, "
+                  "10000000000000], got '.inf'");
 }
 
 TEST(TrackModelErrors, ScalarWhereMapExpected) {
-  ExpectOnlyError(Edit(kBase, "    pad:\n      stiffness: {traction: 8.5e7, rotational: 8.5e9, torsional: 8.5e9}\n      damping: {traction: 8.5e7, rotational: 8.5e9, torsional: 8.5e9}",
+  ExpectOnlyError(Edit(kBase,
+                       "    pad:\n      stiffness: {traction: 8.5e7, rotational: 8.5e9, torsional: 8.5e9}\n      "
+                       "damping: {traction: 8.5e7, rotational: 8.5e9, torsional: 8.5e9}",
                        "    pad: soft\n\n"),
                   "test.yaml:21:10: error: sleeper_types.S1.pad: expected a map with keys "
                   "{stiffness, damping}, got 'soft'");
@@ -726,10 +730,13 @@ TEST(TrackModelErrors, BoolExpected) {
 }
 
 TEST(TrackModelErrors, TypeNamesMapIsEmpty) {
-  ExpectOnlyError(Edit(kBase, "foundation_types:\n  F1:\n    stiffness: {traction: 4783539, rotational: 478353900, torsional: 478353900}\n",
-                       "foundation_types: {}\n\n\n"),
-                  "test.yaml:32:1: error: foundation_types: expected at least one foundation "
-                  "type, got none");
+  ExpectOnlyError(
+      Edit(
+          kBase,
+          "foundation_types:\n  F1:\n    stiffness: {traction: 4783539, rotational: 478353900, torsional: 478353900}\n",
+          "foundation_types: {}\n\n\n"),
+      "test.yaml:32:1: error: foundation_types: expected at least one foundation "
+      "type, got none");
 }
 
 TEST(TrackModelErrors, NoTrackTypes) {
@@ -747,10 +754,10 @@ TEST(TrackModelErrors, MixedSpringDamperForms) {
 }
 
 TEST(TrackModelErrors, SpringDamperWithNeitherForm) {
-  ExpectOnlyError(Edit(kBase, "stiffness: {traction: 4783539, rotational: 478353900, torsional: 478353900}",
-                       "stiffness: {}"),
-                  "test.yaml:34:5: error: foundation_types.F1.stiffness: expected either {traction, "
-                  "rotational, torsional} or {x, y, z, rx, ry, rz}, got none of them");
+  ExpectOnlyError(
+      Edit(kBase, "stiffness: {traction: 4783539, rotational: 478353900, torsional: 478353900}", "stiffness: {}"),
+      "test.yaml:34:5: error: foundation_types.F1.stiffness: expected either {traction, "
+      "rotational, torsional} or {x, y, z, rx, ry, rz}, got none of them");
 }
 
 TEST(TrackModelErrors, SixFormNeedsAllSix) {
@@ -791,12 +798,9 @@ TEST(TrackModelErrors, AllProblemsOfAFileAreReportedAtOnce) {
   ASSERT_EQ(errors.size(), 4u) << p.diagnostics.Format();
   EXPECT_EQ(p.diagnostics.error_count(), 4);
   EXPECT_NE(p.diagnostics.Format().find("test.yaml:8:8: error: rail_types.R1.E:"), std::string::npos);
-  EXPECT_NE(p.diagnostics.Format().find("test.yaml:18:14: error: sleeper_types.S1.spacing:"),
-            std::string::npos);
-  EXPECT_NE(p.diagnostics.Format().find("test.yaml:36:21: error: static_loads[0].rail:"),
-            std::string::npos);
-  EXPECT_NE(p.diagnostics.Format().find("test.yaml:5:66: error: track_types[0].foundation:"),
-            std::string::npos);
+  EXPECT_NE(p.diagnostics.Format().find("test.yaml:18:14: error: sleeper_types.S1.spacing:"), std::string::npos);
+  EXPECT_NE(p.diagnostics.Format().find("test.yaml:36:21: error: static_loads[0].rail:"), std::string::npos);
+  EXPECT_NE(p.diagnostics.Format().find("test.yaml:5:66: error: track_types[0].foundation:"), std::string::npos);
   EXPECT_THROW(p.diagnostics.ThrowIfErrors(), InputError);
 }
 
@@ -819,9 +823,11 @@ INSTANTIATE_TEST_SUITE_P(
     EveryRule, TrackModelRange,
     ::testing::Values(
         RangeCase{"    E: 2.0e11", "    E: 0",
-                  "test.yaml:8:8: error: rail_types.R1.E: expected a Young's modulus in Pa within [100000000, 10000000000000], got '0'; hint: moduli are in Pa: 210 GPa is 2.1e11"},
+                  "test.yaml:8:8: error: rail_types.R1.E: expected a Young's modulus in Pa within [100000000, "
+                  "10000000000000], got '0'; hint: moduli are in Pa: 210 GPa is 2.1e11"},
         RangeCase{"    G: 7.93e10", "    G: -7.93e10",
-                  "test.yaml:15:8: error: rail_types.R1.G: expected a shear modulus in Pa within [100000000, 10000000000000], got '-7.93e10'; hint: moduli are in Pa: 210 GPa is 2.1e11"},
+                  "test.yaml:15:8: error: rail_types.R1.G: expected a shear modulus in Pa within [100000000, "
+                  "10000000000000], got '-7.93e10'; hint: moduli are in Pa: 210 GPa is 2.1e11"},
         RangeCase{"    A: 7.686e-3", "    A: 0.0",
                   "test.yaml:10:8: error: rail_types.R1.A: expected an area in m² > 0, got '0.0'"},
         RangeCase{"    Iyy: 3.055e-5", "    Iyy: -1e-5",
@@ -836,8 +842,9 @@ INSTANTIATE_TEST_SUITE_P(
         RangeCase{"    nu: 0.29", "    nu: -0.1",
                   "test.yaml:9:9: error: rail_types.R1.nu: expected a Poisson's ratio within [0, 0.5), got "
                   "'-0.1'"},
-        RangeCase{"    density: 7806", "    density: -1",
-                  "test.yaml:14:14: error: rail_types.R1.density: expected a density in kg/m³ within [0, 25000], got '-1'"},
+        RangeCase{
+            "    density: 7806", "    density: -1",
+            "test.yaml:14:14: error: rail_types.R1.density: expected a density in kg/m³ within [0, 25000], got '-1'"},
         RangeCase{"    G: 7.93e10", "    G: 7.93e10\n    rayleigh: {mass_coefficient: -0.1}",
                   "test.yaml:16:34: error: rail_types.R1.rayleigh.mass_coefficient: expected a coefficient "
                   "in 1/s ≥ 0, got '-0.1'"},
@@ -852,8 +859,9 @@ INSTANTIATE_TEST_SUITE_P(
         RangeCase{"rail_nodes_between_sleepers: 5", "rail_nodes_between_sleepers: -1",
                   "test.yaml:19:34: error: sleeper_types.S1.rail_nodes_between_sleepers: expected an integer "
                   "within [0, 1000], got '-1'"},
-        RangeCase{"length: 12.0, rail: R1", "length: 12.0, refinement_level: 0, rail: R1",
-                  "test.yaml:5:48: error: track_types[0].refinement_level: expected an integer within [1, 1000], got '0'"},
+        RangeCase{
+            "length: 12.0, rail: R1", "length: 12.0, refinement_level: 0, rail: R1",
+            "test.yaml:5:48: error: track_types[0].refinement_level: expected an integer within [1, 1000], got '0'"},
         RangeCase{"  - {name: T1, length: 12.0,", "  - {name: T1, length: -12.0,",
                   "test.yaml:5:24: error: track_types[0].length: expected a length in m > 0, got '-12.0'"},
         RangeCase{"length: 12.0, rail: R1", "length: 12.0, first_sleeper: 12.5, rail: R1",
@@ -887,8 +895,7 @@ INSTANTIATE_TEST_SUITE_P(
         RangeCase{"end: {E: 6.5e10, nu: 0.15,", "end: {E: 6.5e10, nu: 0.55,",
                   "test.yaml:31:26: error: sleeper_geometries.A.end.nu: expected a Poisson's ratio within "
                   "[0, 0.5), got '0.55'"},
-        RangeCase{"stiffness: {traction: 8.5e7, rotational: 8.5e9,",
-                  "stiffness: {traction: 8.5e7, rotational: -8.5e9,",
+        RangeCase{"stiffness: {traction: 8.5e7, rotational: 8.5e9,", "stiffness: {traction: 8.5e7, rotational: -8.5e9,",
                   "test.yaml:22:48: error: sleeper_types.S1.pad.stiffness.rotational: expected a stiffness "
                   "in N·m/rad ≥ 0, got '-8.5e9'"},
         RangeCase{"stiffness: {traction: 8.5e7,", "stiffness: {traction: 0,",
@@ -914,9 +921,10 @@ INSTANTIATE_TEST_SUITE_P(
         RangeCase{"name: base", "name: base\nconstants: {gravity: -9.81}",
                   "test.yaml:2:22: error: constants.gravity: expected an acceleration in m/s² within [0, 100], got "
                   "'-9.81'"},
-        RangeCase{"name: base", "name: base\noutput: {deformation_scale_factor: 0}",
-                  "test.yaml:2:36: error: output.deformation_scale_factor: expected a scale factor within (0, 1000000], got "
-                  "'0'"},
+        RangeCase{
+            "name: base", "name: base\noutput: {deformation_scale_factor: 0}",
+            "test.yaml:2:36: error: output.deformation_scale_factor: expected a scale factor within (0, 1000000], got "
+            "'0'"},
         RangeCase{"name: base", "name: base\ndamping: {mode: global, stiffness_coefficient: -1}",
                   "test.yaml:2:48: error: damping.stiffness_coefficient: expected a coefficient in s ≥ 0, "
                   "got '-1'"}));
@@ -1058,8 +1066,7 @@ TEST(TrackModelWarnings, GlobalDampingMakesBeamRayleighUnused) {
 }
 
 TEST(TrackModelWarnings, PerElementModeMakesGlobalCoefficientsUnused) {
-  const Parsed p =
-      Parse(std::string(kBase) + "damping: {mode: per_element_type, stiffness_coefficient: 0.1}\n");
+  const Parsed p = Parse(std::string(kBase) + "damping: {mode: per_element_type, stiffness_coefficient: 0.1}\n");
   ASSERT_FALSE(p.diagnostics.has_errors()) << p.diagnostics.Format();
   const std::vector<std::string> warnings = Warnings(p.diagnostics);
   ASSERT_EQ(warnings.size(), 1u) << p.diagnostics.Format();
@@ -1096,14 +1103,11 @@ class TrackModelCsv : public ::testing::Test {
     return o.str();
   }
 
-  void Write(const std::string& name, const std::string& text) {
-    std::ofstream(dir_ / name) << text;
-  }
+  void Write(const std::string& name, const std::string& text) { std::ofstream(dir_ / name) << text; }
 
   /* kBase with the geometry read from r.csv and l.csv in the folder. */
   static std::string Model() {
-    return Edit(kBase, "  straight: {length: 12.0, rail_distance: 1.5}",
-                "  rails: {right: r.csv, left: l.csv}");
+    return Edit(kBase, "  straight: {length: 12.0, rail_distance: 1.5}", "  rails: {right: r.csv, left: l.csv}");
   }
 
   std::string csv(const std::string& name) const { return (dir_ / name).lexically_normal().string(); }
@@ -1125,28 +1129,32 @@ TEST_F(TrackModelCsv, UnreadableFile) {
   Write("r.csv", StraightTable(-0.75));
   ExpectOnlyError(Model(),
                   "test.yaml:3:31: error: geometry.rails.left: cannot read the CSV file (no such "
-                  "file); expected a readable CSV file, got '" + csv("l.csv") +
-                      "'; hint: relative paths are resolved against the model file's folder",
+                  "file); expected a readable CSV file, got '" +
+                      csv("l.csv") + "'; hint: relative paths are resolved against the model file's folder",
                   {}, dir_.string());
 }
 
 TEST_F(TrackModelCsv, RaggedLine) {
   Write("r.csv", StraightTable(-0.75));
-  Write("l.csv", "s,X,Y,Z,tx,ty,tz,nx,ny,nz,bx,by,bz\n0,0,0.75,0,1,0,0,0,1,0,0,0,1\n"
-                 "12,12,0.75,0,1,0,0,0,1,0,0,1\n");
+  Write("l.csv",
+        "s,X,Y,Z,tx,ty,tz,nx,ny,nz,bx,by,bz\n0,0,0.75,0,1,0,0,0,1,0,0,0,1\n"
+        "12,12,0.75,0,1,0,0,0,1,0,0,1\n");
   ExpectOnlyError(Model(),
-                  csv("l.csv") + ":3:1: error: geometry.rails.left: wrong number of columns; "
-                                 "expected 13 (as in the header 's,X,Y,Z,tx,ty,tz,nx,ny,nz,bx,by,bz'), got 12",
+                  csv("l.csv") +
+                      ":3:1: error: geometry.rails.left: wrong number of columns; "
+                      "expected 13 (as in the header 's,X,Y,Z,tx,ty,tz,nx,ny,nz,bx,by,bz'), got 12",
                   {}, dir_.string());
 }
 
 TEST_F(TrackModelCsv, NonNumericCell) {
   Write("r.csv", StraightTable(-0.75));
-  Write("l.csv", "s,X,Y,Z,tx,ty,tz,nx,ny,nz,bx,by,bz\n0,0,0.75,0,1,0,0,0,1,0,0,0,1\n"
-                 "12,12,0.75, x ,1,0,0,0,1,0,0,0,1\n");
+  Write("l.csv",
+        "s,X,Y,Z,tx,ty,tz,nx,ny,nz,bx,by,bz\n0,0,0.75,0,1,0,0,0,1,0,0,0,1\n"
+        "12,12,0.75, x ,1,0,0,0,1,0,0,0,1\n");
   ExpectOnlyError(Model(),
-                  csv("l.csv") + ":3:13: error: geometry.rails.left: column 'Z': expected a finite "
-                                 "number, got 'x'",
+                  csv("l.csv") +
+                      ":3:13: error: geometry.rails.left: column 'Z': expected a finite "
+                      "number, got 'x'",
                   {}, dir_.string());
 }
 
@@ -1154,54 +1162,62 @@ TEST_F(TrackModelCsv, WrongHeader) {
   Write("r.csv", "s,x,y,z,tx,ty,tz,nx,ny,nz,bx,by,bz\n0,0,-0.75,0,1,0,0,0,1,0,0,0,1\n");
   Write("l.csv", StraightTable(0.75));
   ExpectOnlyError(Model(),
-                  csv("r.csv") + ":1:1: error: geometry.rails.right: unexpected CSV header; "
-                                 "expected 's,X,Y,Z,tx,ty,tz,nx,ny,nz,bx,by,bz', got "
-                                 "'s,x,y,z,tx,ty,tz,nx,ny,nz,bx,by,bz'",
+                  csv("r.csv") +
+                      ":1:1: error: geometry.rails.right: unexpected CSV header; "
+                      "expected 's,X,Y,Z,tx,ty,tz,nx,ny,nz,bx,by,bz', got "
+                      "'s,x,y,z,tx,ty,tz,nx,ny,nz,bx,by,bz'",
                   {}, dir_.string());
 }
 
 TEST_F(TrackModelCsv, TooFewSamples) {
   Write("r.csv", "s,X,Y,Z,tx,ty,tz,nx,ny,nz,bx,by,bz\n0,0,-0.75,0,1,0,0,0,1,0,0,0,1\n");
   Write("l.csv", StraightTable(0.75));
-  ExpectOnlyError(Model(), "test.yaml:3:18: error: geometry.rails.right: expected at least 2 samples, got 1",
-                  {}, dir_.string());
+  ExpectOnlyError(Model(), "test.yaml:3:18: error: geometry.rails.right: expected at least 2 samples, got 1", {},
+                  dir_.string());
 }
 
 TEST_F(TrackModelCsv, NonIncreasingS) {
-  Write("r.csv", "s,X,Y,Z,tx,ty,tz,nx,ny,nz,bx,by,bz\n0,0,-0.75,0,1,0,0,0,1,0,0,0,1\n"
-                 "6,6,-0.75,0,1,0,0,0,1,0,0,0,1\n6,6,-0.75,0,1,0,0,0,1,0,0,0,1\n"
-                 "12,12,-0.75,0,1,0,0,0,1,0,0,0,1\n");
+  Write("r.csv",
+        "s,X,Y,Z,tx,ty,tz,nx,ny,nz,bx,by,bz\n0,0,-0.75,0,1,0,0,0,1,0,0,0,1\n"
+        "6,6,-0.75,0,1,0,0,0,1,0,0,0,1\n6,6,-0.75,0,1,0,0,0,1,0,0,0,1\n"
+        "12,12,-0.75,0,1,0,0,0,1,0,0,0,1\n");
   Write("l.csv", StraightTable(0.75));
   ExpectOnlyError(Model(),
-                  csv("r.csv") + ":4: error: geometry.rails.right: s must increase from sample to "
-                                 "sample; expected s > 6 m (the previous sample), got s = 6",
+                  csv("r.csv") +
+                      ":4: error: geometry.rails.right: s must increase from sample to "
+                      "sample; expected s > 6 m (the previous sample), got s = 6",
                   {}, dir_.string());
 }
 
 TEST_F(TrackModelCsv, FirstSampleNotAtZero) {
-  Write("r.csv", "s,X,Y,Z,tx,ty,tz,nx,ny,nz,bx,by,bz\n1,0,-0.75,0,1,0,0,0,1,0,0,0,1\n"
-                 "12,12,-0.75,0,1,0,0,0,1,0,0,0,1\n");
+  Write("r.csv",
+        "s,X,Y,Z,tx,ty,tz,nx,ny,nz,bx,by,bz\n1,0,-0.75,0,1,0,0,0,1,0,0,0,1\n"
+        "12,12,-0.75,0,1,0,0,0,1,0,0,0,1\n");
   Write("l.csv", StraightTable(0.75));
   ExpectOnlyError(Model(),
-                  csv("r.csv") + ":2: error: geometry.rails.right: the first sample must be at the "
-                                 "start of the track; expected s = 0 m, got s = 1",
+                  csv("r.csv") +
+                      ":2: error: geometry.rails.right: the first sample must be at the "
+                      "start of the track; expected s = 0 m, got s = 1",
                   {}, dir_.string());
 }
 
 TEST_F(TrackModelCsv, TangentNotUnit) {
   Write("r.csv", StraightTable(-0.75));
-  Write("l.csv", "s,X,Y,Z,tx,ty,tz,nx,ny,nz,bx,by,bz\n0,0,0.75,0,1.00001,0,0,0,1,0,0,0,1\n"
-                 "12,12,0.75,0,1,0,0,0,1,0,0,0,1\n");
+  Write("l.csv",
+        "s,X,Y,Z,tx,ty,tz,nx,ny,nz,bx,by,bz\n0,0,0.75,0,1.00001,0,0,0,1,0,0,0,1\n"
+        "12,12,0.75,0,1,0,0,0,1,0,0,0,1\n");
   ExpectOnlyError(Model(),
-                  csv("l.csv") + ":2: error: geometry.rails.left: t is not a unit vector; expected "
-                                 "|t| = 1 within 1e-06, got |t| = 1.00001",
+                  csv("l.csv") +
+                      ":2: error: geometry.rails.left: t is not a unit vector; expected "
+                      "|t| = 1 within 1e-06, got |t| = 1.00001",
                   {}, dir_.string());
 }
 
 TEST_F(TrackModelCsv, UnitWithinToleranceIsAccepted) {
   Write("r.csv", StraightTable(-0.75));
-  Write("l.csv", "s,X,Y,Z,tx,ty,tz,nx,ny,nz,bx,by,bz\n0,0,0.75,0,1.0000005,0,0,0,1,0,0,0,1\n"
-                 "12,12,0.75,0,1,0,0,0,1,0,0,0,1\n");
+  Write("l.csv",
+        "s,X,Y,Z,tx,ty,tz,nx,ny,nz,bx,by,bz\n0,0,0.75,0,1.0000005,0,0,0,1,0,0,0,1\n"
+        "12,12,0.75,0,1,0,0,0,1,0,0,0,1\n");
   const Parsed p = Parse(Model(), {}, dir_.string());
   EXPECT_FALSE(p.diagnostics.has_errors()) << p.diagnostics.Format();
 }
@@ -1209,22 +1225,26 @@ TEST_F(TrackModelCsv, UnitWithinToleranceIsAccepted) {
 TEST_F(TrackModelCsv, NormalAndBinormalNotOrthogonal) {
   Write("r.csv", StraightTable(-0.75));
   // n tilted by 0.01 rad towards b: unit, orthogonal to t, but n·b = sin(0.01).
-  Write("l.csv", "s,X,Y,Z,tx,ty,tz,nx,ny,nz,bx,by,bz\n0,0,0.75,0,1,0,0,0,1,0,0,0,1\n"
-                 "12,12,0.75,0,1,0,0,0,0.9999500004166653,0.009999833334166664,0,0,1\n");
+  Write("l.csv",
+        "s,X,Y,Z,tx,ty,tz,nx,ny,nz,bx,by,bz\n0,0,0.75,0,1,0,0,0,1,0,0,0,1\n"
+        "12,12,0.75,0,1,0,0,0,0.9999500004166653,0.009999833334166664,0,0,1\n");
   ExpectOnlyError(Model(),
-                  csv("l.csv") + ":3: error: geometry.rails.left: n and b are not orthogonal; "
-                                 "expected n·b = 0 within 1e-06, got 0.009999833334166664",
+                  csv("l.csv") +
+                      ":3: error: geometry.rails.left: n and b are not orthogonal; "
+                      "expected n·b = 0 within 1e-06, got 0.009999833334166664",
                   {}, dir_.string());
 }
 
 TEST_F(TrackModelCsv, LeftHandedFrame) {
-  Write("r.csv", "s,X,Y,Z,tx,ty,tz,nx,ny,nz,bx,by,bz\n0,0,-0.75,0,1,0,0,0,-1,0,0,0,1\n"
-                 "12,12,-0.75,0,1,0,0,0,1,0,0,0,1\n");
+  Write("r.csv",
+        "s,X,Y,Z,tx,ty,tz,nx,ny,nz,bx,by,bz\n0,0,-0.75,0,1,0,0,0,-1,0,0,0,1\n"
+        "12,12,-0.75,0,1,0,0,0,1,0,0,0,1\n");
   Write("l.csv", StraightTable(0.75));
   ExpectOnlyError(Model(),
-                  csv("r.csv") + ":2: error: geometry.rails.right: the frame (t, n, b) is "
-                                 "left-handed; expected b = t × n, got b = −(t × n); hint: n "
-                                 "points to the left of the direction of travel, b up",
+                  csv("r.csv") +
+                      ":2: error: geometry.rails.right: the frame (t, n, b) is "
+                      "left-handed; expected b = t × n, got b = −(t × n); hint: n "
+                      "points to the left of the direction of travel, b up",
                   {}, dir_.string());
 }
 
@@ -1234,8 +1254,9 @@ TEST_F(TrackModelCsv, RailsEndAtDifferentS) {
   const Parsed p = Parse(Model(), {}, dir_.string());
   const std::vector<std::string> errors = Errors(p.diagnostics);
   ASSERT_EQ(errors.size(), 1u) << p.diagnostics.Format();
-  EXPECT_EQ(errors[0], csv("l.csv") + ":5: error: geometry.rails.left: the rails end at different s; "
-                                      "expected the right rail's last s = 12 m (within 1e-06 m), got s = 18");
+  EXPECT_EQ(errors[0], csv("l.csv") +
+                           ":5: error: geometry.rails.left: the rails end at different s; "
+                           "expected the right rail's last s = 12 m (within 1e-06 m), got s = 18");
 }
 
 TEST_F(TrackModelCsv, TrackTypesMustCoverTheTables) {
@@ -1250,9 +1271,9 @@ TEST_F(TrackModelCsv, TrackTypesMustCoverTheTables) {
 
 TEST_F(TrackModelCsv, GeometryFromTheTestDataFolder) {
   // Shipped fixture (tests/data/io/README.md): the same two rails, resolved against base_dir.
-  const Parsed p = Parse(Edit(Model(), "{right: r.csv, left: l.csv}",
-                              "{right: straight_12m_right.csv, left: straight_12m_left.csv}"),
-                         {}, std::string(FERRO_TEST_DATA_DIR) + "/io");
+  const Parsed p = Parse(
+      Edit(Model(), "{right: r.csv, left: l.csv}", "{right: straight_12m_right.csv, left: straight_12m_left.csv}"), {},
+      std::string(FERRO_TEST_DATA_DIR) + "/io");
   ASSERT_FALSE(p.diagnostics.has_errors()) << p.diagnostics.Format();
   EXPECT_EQ(p.spec.geometry.right.samples.size(), 3u);
   EXPECT_EQ(p.spec.geometry.left.samples[1].p_W, Vec3(6.0, 0.75, 0.0));
@@ -1269,11 +1290,11 @@ TEST(TrackModelErrors, InlineRowWithTooFewNumbers) {
 }
 
 TEST(TrackModelErrors, RailNeitherFileNorRows) {
-  ExpectOnlyError(Edit(kBase, "  straight: {length: 12.0, rail_distance: 1.5}",
-                       "  rails: {right: {file: r.csv}, left: " + std::string(FERRO_TEST_DATA_DIR) +
-                           "/io/straight_12m_left.csv}"),
-                  "test.yaml:3:18: error: geometry.rails.right: expected a CSV file name or a list "
-                  "of rows [s, X, Y, Z, tx, ty, tz, nx, ny, nz, bx, by, bz], got a map");
+  ExpectOnlyError(
+      Edit(kBase, "  straight: {length: 12.0, rail_distance: 1.5}",
+           "  rails: {right: {file: r.csv}, left: " + std::string(FERRO_TEST_DATA_DIR) + "/io/straight_12m_left.csv}"),
+      "test.yaml:3:18: error: geometry.rails.right: expected a CSV file name or a list "
+      "of rows [s, X, Y, Z, tx, ty, tz, nx, ny, nz, bx, by, bz], got a map");
 }
 
 /* ======================================================================================== */

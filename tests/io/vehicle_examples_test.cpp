@@ -38,14 +38,14 @@ struct VehicleData {
   double z_pivot;                               // m, pivot cm (if any)
   double ixx_car, ixx_pivot;                    // kg m^2
   /* Suspension totals of the whole car (hand model). */
-  double kz_secondary;   // N/m, sum over all secondary springs
-  double kz_primary;     // N/m, sum over all primary springs
-  double ky_secondary;   // N/m, sum over all secondary springs
-  double kzyy_secondary; // N m/rad, sum of kz y^2 over the secondary springs (roll)
-  double krx_secondary;  // N m/rad, sum of roll stiffnesses (anti-roll bars)
-  double yaw_frame;      // N m/rad, yaw stiffness of one frame, carbody and wheelsets held
-  double cz_secondary;   // N s/m, sum of the secondary vertical damping
-  double cz_primary;     // N s/m, sum of the primary vertical damping
+  double kz_secondary;    // N/m, sum over all secondary springs
+  double kz_primary;      // N/m, sum over all primary springs
+  double ky_secondary;    // N/m, sum over all secondary springs
+  double kzyy_secondary;  // N m/rad, sum of kz y^2 over the secondary springs (roll)
+  double krx_secondary;   // N m/rad, sum of roll stiffnesses (anti-roll bars)
+  double yaw_frame;       // N m/rad, yaw stiffness of one frame, carbody and wheelsets held
+  double cz_secondary;    // N s/m, sum of the secondary vertical damping
+  double cz_primary;      // N s/m, sum of the primary vertical damping
 };
 
 /* Pivot traction rods of the Alfa car: rubber 20e6, rod 1e9, rubber 20e6 N/m in series. */
@@ -53,31 +53,27 @@ constexpr double kAlfaRod = 1.0 / (2.0 / 20e6 + 1.0 / 1e9);
 
 /* Alfa Pendular-class trailer car: 8 secondary springs (kz 0.22e6, ky 0.11e6 at y = ±1.0),
    16 primary springs (kz 0.5e6). */
-const VehicleData kAlfa{"alfa-pendular/vehicle.yaml", 17, 8, 2, 40, 20, 20, 2,
-                        32400, 300, 3200, 1400, 120, 45960,
-                        1.55, 0.60, 0.80, 0.60, 47300, 20,
-                        8 * 0.22e6, 16 * 0.50e6, 8 * 0.11e6, 8 * 0.22e6 * 1.0, 0.0,
-                        /* yaw: Σ kx y² + ky x² of the 4 secondary springs at (±0.25, ±1.0), and per
+const VehicleData kAlfa{
+    "alfa-pendular/vehicle.yaml", 17, 8, 2, 40, 20, 20, 2, 32400, 300, 3200, 1400, 120, 45960, 1.55, 0.60, 0.80, 0.60,
+    47300, 20, 8 * 0.22e6, 16 * 0.50e6, 8 * 0.11e6, 8 * 0.22e6 * 1.0, 0.0,
+    /* yaw: Σ kx y² + ky x² of the 4 secondary springs at (±0.25, ±1.0), and per
                            axlebox (4) the two coil springs at (1.35 ± 0.18, 1.0), the two axlebox
                            traction rods (kx = kAlfaRod at y = 1.0) and their lateral bushings (1.5e6
                            at x = 1.23). Nothing from the pivot rods: they lie on the centre line. */
-                        4 * (0.11e6 * 1.0 + 0.11e6 * 0.0625) +
-                            4 * (2 * 0.12e6 * 1.0 + 0.12e6 * (1.53 * 1.53 + 1.17 * 1.17) + 2 * kAlfaRod * 1.0 +
-                                 2 * 1.5e6 * 1.23 * 1.23),
-                        /* vertical dampers: 4 secondary × 20e3, 8 primary × 6e3 */
-                        4 * 20e3, 8 * 6e3};
+    4 * (0.11e6 * 1.0 + 0.11e6 * 0.0625) +
+        4 * (2 * 0.12e6 * 1.0 + 0.12e6 * (1.53 * 1.53 + 1.17 * 1.17) + 2 * kAlfaRod * 1.0 + 2 * 1.5e6 * 1.23 * 1.23),
+    /* vertical dampers: 4 secondary × 20e3, 8 primary × 6e3 */
+    4 * 20e3, 8 * 6e3};
 /* Manchester vehicle 1: one secondary spring per side (kz 430e3, ky 160e3 at y = ±1.0), two
    anti-roll bars (940e3 N m/rad), 8 axleboxes with kz 1.22e6. */
-const VehicleData kManchester{"manchester-vehicle1/vehicle.yaml", 15, 8, 0, 22, 0, 0, 2,
-                              32000, 0, 2615, 1613, 100, 44482,
-                              1.8, 0.6, 0.8275, 0.0, 56800, 0,
-                              4 * 430e3, 8 * 1.22e6, 4 * 160e3, 4 * 430e3 * 1.0, 2 * 940e3,
-                              /* yaw: secondary kx y² and k_yaw of the 2 sides; the 8 primary halves
+const VehicleData kManchester{
+    "manchester-vehicle1/vehicle.yaml", 15, 8, 0, 22, 0, 0, 2, 32000, 0, 2615, 1613, 100, 44482, 1.8, 0.6, 0.8275, 0.0,
+    56800, 0, 4 * 430e3, 8 * 1.22e6, 4 * 160e3, 4 * 430e3 * 1.0, 2 * 940e3,
+    /* yaw: secondary kx y² and k_yaw of the 2 sides; the 8 primary halves
                                  (kx/2, ky/2) at (±1.28 ± 0.1, ±1.0). */
-                              2 * 160e3 * 1.0 + 2 * 10.5e3 +
-                                  8 * (31.391e6 / 2) * 1.0 + (3.884e6 / 2) * 4 * (1.38 * 1.38 + 1.18 * 1.18),
-                              /* cz: 4 sides × 20e3 (secondary), 8 axleboxes × 4e3 (primary) */
-                              4 * 20e3, 8 * 4e3};
+    2 * 160e3 * 1.0 + 2 * 10.5e3 + 8 * (31.391e6 / 2) * 1.0 + (3.884e6 / 2) * 4 * (1.38 * 1.38 + 1.18 * 1.18),
+    /* cz: 4 sides × 20e3 (secondary), 8 axleboxes × 4e3 (primary) */
+    4 * 20e3, 8 * 4e3};
 
 const char* const kWheelsets[] = {"bogie_front.wheelset_front", "bogie_front.wheelset_rear",
                                   "bogie_rear.wheelset_front", "bogie_rear.wheelset_rear"};
@@ -167,9 +163,12 @@ TEST_P(Vehicles, StructureMatchesTheDocumentedModel) {
   EXPECT_EQ(m.num_bodies(), v.bodies);
   int revolute = 0, fixed = 0, other = 0;
   for (const auto& j : m.joints) {
-    if (j.type == mb::JointType::kRevolute) ++revolute;
-    else if (j.type == mb::JointType::kFixed) ++fixed;
-    else ++other;
+    if (j.type == mb::JointType::kRevolute)
+      ++revolute;
+    else if (j.type == mb::JointType::kFixed)
+      ++fixed;
+    else
+      ++other;
   }
   EXPECT_EQ(revolute, v.revolute);
   EXPECT_EQ(fixed, v.fixed);
@@ -304,8 +303,10 @@ TEST_P(Vehicles, BounceFrequencyMatchesTheTwoMassHandModel) {
      only vertical stiffness (rods and dampers are horizontal or removed); what is left is the
      geometric non-linearity at 5 mm (~1e-4) and the crossing interpolation at 1 ms (< 1e-4). */
   constexpr double kRelTol = 2e-3;
-  EXPECT_NEAR(f_sim, f_hand, kRelTol * f_hand * ferro::test::TolScale()) << "hand " << f_hand << " Hz, simulated " << f_sim << " Hz";
-  std::printf("[ %s ] bounce: hand %.5f Hz, free decay %.5f Hz, error %+.3e\n", v.file, f_hand, f_sim, f_sim / f_hand - 1);
+  EXPECT_NEAR(f_sim, f_hand, kRelTol * f_hand * ferro::test::TolScale())
+      << "hand " << f_hand << " Hz, simulated " << f_sim << " Hz";
+  std::printf("[ %s ] bounce: hand %.5f Hz, free decay %.5f Hz, error %+.3e\n", v.file, f_hand, f_sim,
+              f_sim / f_hand - 1);
 }
 
 /* Damped carbody bounce, wheelsets held, all dampers in: the decay rate σ of the lower mode of
@@ -328,7 +329,8 @@ TEST_P(Vehicles, BounceDecayRateMatchesTheDampedTwoMassHandModel) {
   A.bottomRightCorner<2, 2>() = -M.inverse() * C;
   const Eigen::Vector4cd lambda = Eigen::EigenSolver<Eigen::Matrix4d>(A).eigenvalues();
   int low = 0;
-  for (int k = 1; k < 4; ++k) if (std::abs(lambda[k]) < std::abs(lambda[low])) low = k;
+  for (int k = 1; k < 4; ++k)
+    if (std::abs(lambda[k]) < std::abs(lambda[low])) low = k;
   const double sigma_hand = -lambda[low].real();
   const double zeta_hand = sigma_hand / std::abs(lambda[low]);
   double omega = 0.0;
@@ -363,7 +365,11 @@ TEST_P(Vehicles, BounceDecayRateMatchesTheDampedTwoMassHandModel) {
     const double u = -b / (2 * a);  // vertex offset in samples
     const double t = (static_cast<double>(k) + u) * cfg.output_step;
     const double l = std::log(std::abs(x[k] + b * u + a * u * u));
-    st += t; sl += l; stt += t * t; stl += t * l; ++n;
+    st += t;
+    sl += l;
+    stt += t * t;
+    stl += t * l;
+    ++n;
   }
   ASSERT_GE(n, 4);
   const double sigma_sim = -(n * stl - st * sl) / (n * stt - st * st);
@@ -392,8 +398,8 @@ TEST_P(Vehicles, SwayFrequencyMatchesTheLateralRollHandModel) {
                    2 * (v.ixx_pivot + v.m_pivot * (v.z_pivot - zg) * (v.z_pivot - zg));
   const double h = zg - v.z_sec;
   Eigen::Matrix2d K, M;
-  K << v.ky_secondary, v.ky_secondary * h,
-      v.ky_secondary * h, v.ky_secondary * h * h + v.kzyy_secondary + v.krx_secondary - ms * kG * h;
+  K << v.ky_secondary, v.ky_secondary * h, v.ky_secondary * h,
+      v.ky_secondary * h * h + v.kzyy_secondary + v.krx_secondary - ms * kG * h;
   M << ms, 0, 0, I;
   double omega = 0.0;
   Eigen::Vector2d shape;
@@ -421,8 +427,10 @@ TEST_P(Vehicles, SwayFrequencyMatchesTheLateralRollHandModel) {
   /* As for bounce: an exact linearisation (rods perpendicular to the motion, stops not reached,
      dampers removed) up to the 5 mm non-linearity and the crossing interpolation. */
   constexpr double kRelTol = 2e-3;
-  EXPECT_NEAR(f_sim, f_hand, kRelTol * f_hand * ferro::test::TolScale()) << "hand " << f_hand << " Hz, simulated " << f_sim << " Hz";
-  std::printf("[ %s ] sway: hand %.5f Hz, free decay %.5f Hz, error %+.3e\n", v.file, f_hand, f_sim, f_sim / f_hand - 1);
+  EXPECT_NEAR(f_sim, f_hand, kRelTol * f_hand * ferro::test::TolScale())
+      << "hand " << f_hand << " Hz, simulated " << f_sim << " Hz";
+  std::printf("[ %s ] sway: hand %.5f Hz, free decay %.5f Hz, error %+.3e\n", v.file, f_hand, f_sim,
+              f_sim / f_hand - 1);
 }
 
 /* Yaw of a bogie frame under the carbody, carbody and wheelsets held: the restoring moment of
@@ -448,7 +456,8 @@ TEST_P(Vehicles, BogieYawStiffnessIsTheSuspensionsOnlyNoLockByTheTractionRods) {
   /* Central-difference-free linearisation at ψ = 1e-6: second-order terms ~1e-6 relative. */
   constexpr double kRelTol = 1e-5;
   EXPECT_NEAR(k_sim, v.yaw_frame, kRelTol * v.yaw_frame * ferro::test::TolScale());
-  std::printf("[ %s ] bogie yaw stiffness: hand %.6e, model %.6e N m/rad, error %+.2e\n", v.file, v.yaw_frame, k_sim, k_sim / v.yaw_frame - 1);
+  std::printf("[ %s ] bogie yaw stiffness: hand %.6e, model %.6e N m/rad, error %+.2e\n", v.file, v.yaw_frame, k_sim,
+              k_sim / v.yaw_frame - 1);
 }
 
 INSTANTIATE_TEST_SUITE_P(Examples, Vehicles, ::testing::Values(&kAlfa, &kManchester),

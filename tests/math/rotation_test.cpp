@@ -67,8 +67,8 @@ TEST(RollPitchYaw, AxisOrderAndRoundTrip) {
 TEST(RotateInBodyFrame, AppliesTheRotationVectorInTheBodyFrame) {
   const Vec4 p = EulerParametersFromRotation(RotationFromRollPitchYaw(0.2, 0.1, -0.4));
   const Vec3 theta_B(0.03, -0.05, 0.02);
-  const Mat3 expected = RotationFromEulerParameters(p) *
-                        Eigen::AngleAxisd(theta_B.norm(), theta_B.normalized()).toRotationMatrix();
+  const Mat3 expected =
+      RotationFromEulerParameters(p) * Eigen::AngleAxisd(theta_B.norm(), theta_B.normalized()).toRotationMatrix();
   EXPECT_NEAR((RotationFromEulerParameters(RotateInBodyFrame(p, theta_B)) - expected).norm(), 0.0,
               kTol * test::TolScale());
   EXPECT_NEAR((RotateInBodyFrame(p, Vec3::Zero()) - p).norm(), 0.0, kTol * test::TolScale());  // no rotation

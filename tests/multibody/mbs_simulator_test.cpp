@@ -397,7 +397,7 @@ TEST(ExternalForces, ConstantForceOnAFreeBodyGivesUniformAcceleration) {
     return true;
   });
   constexpr double kTol = 1e-6;  // m; CVODE default tolerances on a quadratic motion
-  EXPECT_NEAR(x_end, 0.5 * 2.0 * 0.25, kTol * ferro::test::TolScale());  // a = 2 m/s² for 0.5 s
+  EXPECT_NEAR(x_end, 0.5 * 2.0 * 0.25, kTol * ferro::test::TolScale());     // a = 2 m/s² for 0.5 s
   EXPECT_NEAR(work, 0.5 * 4.0 * 1.0, 10 * kTol * ferro::test::TolScale());  // ½ m v², v = 1 m/s
 }
 

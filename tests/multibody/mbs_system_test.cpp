@@ -120,7 +120,8 @@ TEST_P(JointJacobian, MatchesFiniteDifferences) {
     const MatX D = DenseJacobian(t.model, ws);
     /* D v against the change of Φ along v at fixed time. */
     const VecX fd_Dv = (Phi(t.model, Moved(t.model, t.state, kEpsFirst, false)) -
-                        Phi(t.model, Moved(t.model, t.state, -kEpsFirst, false))) / (2 * kEpsFirst);
+                        Phi(t.model, Moved(t.model, t.state, -kEpsFirst, false))) /
+                       (2 * kEpsFirst);
     /* Φ̇ and γ against the motion with v̇ = 0 (Φ̈ = −γ there). */
     const VecX p_plus = Phi(t.model, Moved(t.model, t.state, kEpsFirst, true));
     const VecX p_minus = Phi(t.model, Moved(t.model, t.state, -kEpsFirst, true));
@@ -139,9 +140,8 @@ TEST_P(JointJacobian, MatchesFiniteDifferences) {
 
 INSTANTIATE_TEST_SUITE_P(
     AllJoints, JointJacobian,
-    ::testing::Combine(::testing::Values(JointType::kSpherical, JointType::kRevolute,
-                                         JointType::kTranslational, JointType::kCylindrical,
-                                         JointType::kUniversal, JointType::kFixed,
+    ::testing::Combine(::testing::Values(JointType::kSpherical, JointType::kRevolute, JointType::kTranslational,
+                                         JointType::kCylindrical, JointType::kUniversal, JointType::kFixed,
                                          JointType::kTranslationDriver, JointType::kRotationDriver),
                        ::testing::Bool()),
     [](const auto& p) {
@@ -223,7 +223,8 @@ void CheckEnergyAndPower(const ForceElement& spring, const ForceElement& damper,
     CalcAppliedForces(t.model, t.state, nullptr, &ws);
     const double power = ws.h.dot(t.state.v);  // gyroscopic power ω·(ω × Jω) = 0
     const double dEdt = (ElementEnergy(t.model, Moved(t.model, t.state, kEps, false)) -
-                         ElementEnergy(t.model, Moved(t.model, t.state, -kEps, false))) / (2 * kEps);
+                         ElementEnergy(t.model, Moved(t.model, t.state, -kEps, false))) /
+                        (2 * kEps);
     EXPECT_NEAR(dEdt, -power, kTol * (1.0 + std::abs(power)) * ferro::test::TolScale()) << what;
     EXPECT_GT(std::abs(power), 1e-3) << what << ": the test case must load the element";
     /* Newton's third law: the element's forces on the two bodies sum to zero. */
@@ -237,7 +238,8 @@ void CheckEnergyAndPower(const ForceElement& spring, const ForceElement& damper,
     CalcAppliedForces(t.model, t.state, nullptr, &ws);
     const double power = ws.h.dot(t.state.v);
     EXPECT_NEAR(-power, ws.forces[0].dissipated_power,
-                kRoundingRelTol * (1.0 + std::abs(power)) * ferro::test::TolScale()) << what;
+                kRoundingRelTol * (1.0 + std::abs(power)) * ferro::test::TolScale())
+        << what;
     if (expect_dissipation) {
       EXPECT_GT(ws.forces[0].dissipated_power, 0.0) << what;
     }
@@ -311,8 +313,15 @@ TEST(ForceElements, BumpStopActsOnlyBeyondItsClearance) {
   ASSERT_GT(std::abs(g), e.clearance) << "the test case must engage the stop";
   EXPECT_NEAR(f.force, e.stiffness * (std::abs(g) - e.clearance), kForceLawTol * ferro::test::TolScale());
   /* This case separates (ġ < 0 into the stop): the damper must not pull, so no dissipation. */
-  CheckEnergyAndPower(e, [&] { ForceElement d = e; d.stiffness = 0.0; d.damping = 100.0; return d; }(),
-                      "bump stop", /*expect_dissipation=*/false);
+  CheckEnergyAndPower(
+      e,
+      [&] {
+        ForceElement d = e;
+        d.stiffness = 0.0;
+        d.damping = 100.0;
+        return d;
+      }(),
+      "bump stop", /*expect_dissipation=*/false);
   ForceElement wide = e;
   wide.clearance = std::abs(g) + 0.01;
   const TwoBodies t2 = MakeElementPair(wide);

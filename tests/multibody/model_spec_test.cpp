@@ -28,7 +28,8 @@ BodySpec MakeBody(const std::string& name, const Vec3& position) {
   return b;
 }
 
-JointSpec Revolute(const std::string& name, const std::string& i, const std::string& j, const Vec3& at, const Vec3& axis) {
+JointSpec Revolute(const std::string& name, const std::string& i, const std::string& j, const Vec3& at,
+                   const Vec3& axis) {
   JointSpec s;
   s.name = name;
   s.type = JointType::kRevolute;
@@ -110,7 +111,8 @@ TEST(ModelBuild, RedundantJointIsReportedAtItsLocation) {
   const std::string all = Problems(spec);
   EXPECT_NE(all.find("link.yaml:12:5: error: joints.left.pivot_twice: 5 of the 5 equations of this revolute joint "
                      "repeat constraints"),
-            std::string::npos) << all;
+            std::string::npos)
+      << all;
 }
 
 TEST(ModelBuild, UnknownBodyIsReportedWithItsKeyPathLocationAndHint) {
@@ -119,12 +121,15 @@ TEST(ModelBuild, UnknownBodyIsReportedWithItsKeyPathLocationAndHint) {
   spec.files[0].sources.Record("force_elements[0].body_j", {"model.yaml", 9, 42});
   spec.files[1].joints[0].body_j = "nothing";
   const std::string all = Problems(spec);
-  EXPECT_NE(all.find("model.yaml:9:42: error: force_elements[0].body_j: body 'turned.amr' is not defined; hint: did you "
-                     "mean 'turned.arm'?"),
-            std::string::npos) << all;
+  EXPECT_NE(
+      all.find("model.yaml:9:42: error: force_elements[0].body_j: body 'turned.amr' is not defined; hint: did you "
+               "mean 'turned.arm'?"),
+      std::string::npos)
+      << all;
   /* A key with no recorded location is reported at its file's first line. */
   EXPECT_NE(all.find("link.yaml:1:1: error: joints[0].body_j: body 'left.nothing' is not defined; hint: define it"),
-            std::string::npos) << all;
+            std::string::npos)
+      << all;
 }
 
 TEST(ModelBuild, EveryProblemOfTheSpecIsListed) {
@@ -146,7 +151,8 @@ TEST(ModelBuild, EveryProblemOfTheSpecIsListed) {
         "instances[2].subsystem: subsystem 'lnik' is not defined; expected one of {link}; hint: did you mean 'link'?",
         "link.yaml:1:1: error: instances[0].subsystem: subsystem 'again' (link.yaml) includes itself"})
     EXPECT_NE(all.find(needle), std::string::npos) << needle << "\n" << all;
-  EXPECT_EQ(all.find("includes itself", all.find("includes itself") + 1), std::string::npos) << "reported once\n" << all;
+  EXPECT_EQ(all.find("includes itself", all.find("includes itself") + 1), std::string::npos) << "reported once\n"
+                                                                                             << all;
 }
 
 TEST(ModelBuild, ResolvedSpecBuildsTheSameModel) {

@@ -66,7 +66,7 @@ TEST(StateLayout, PositionIncrementMovesAndRotatesEachBody) {
   EXPECT_EQ(Position(s.q, BodyIndex{0}), Vec3::Zero());
   EXPECT_EQ(Position(s.q, BodyIndex{1}), Vec3(1, 2, 3));
   const Vec4 expected(std::cos(0.25), 0.0, 0.0, std::sin(0.25));  // 0.5 rad about z
-  constexpr double kTol = 8 * 2.220446049250313e-16;  // one quaternion product, normalised
+  constexpr double kTol = 8 * 2.220446049250313e-16;              // one quaternion product, normalised
   EXPECT_NEAR((EulerParameters(s.q, BodyIndex{1}) - expected).norm(), 0.0, kTol * test::TolScale());
 }
 

@@ -28,9 +28,7 @@ TEST(Base64, MatchesTheRfc4648TestVectors) {
   EXPECT_EQ(Base64(std::string("\xff\x00\x80", 3)), "/wCA");
 }
 
-TEST(EscapeHtml, EscapesTheFiveSpecialCharacters) {
-  EXPECT_EQ(EscapeHtml("a<b>&\"c'"), "a&lt;b&gt;&amp;&quot;c&#39;");
-}
+TEST(EscapeHtml, EscapesTheFiveSpecialCharacters) { EXPECT_EQ(EscapeHtml("a<b>&\"c'"), "a&lt;b&gt;&amp;&quot;c&#39;"); }
 
 TEST(RunReport, AFailingCheckIsAFailCellAndIsCounted) {
   const fs::path dir = fs::path(FERRO_BINARY_DIR) / "test_scratch" / "run_report";

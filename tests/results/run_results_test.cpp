@@ -70,8 +70,8 @@ class RunSummary : public ::testing::Test {
     model_->run.skip_time = 0.2;
     // One folder per process: CTest runs each test of this suite as its own process, in
     // parallel, and a shared folder was removed by one while another read it.
-    dir_ = (fs::path(FERRO_BINARY_DIR) / "test-output" / ("run-results-summary-" + std::to_string(::getpid())))
-               .string();
+    dir_ =
+        (fs::path(FERRO_BINARY_DIR) / "test-output" / ("run-results-summary-" + std::to_string(::getpid()))).string();
     fs::remove_all(dir_);
     const cosim::RunParameters parameters = cosim::DefaultRunParameters(model_->run);
     RunResultWriter writer(*model_, parameters, dir_, "rigid", false);

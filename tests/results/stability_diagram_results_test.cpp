@@ -80,9 +80,8 @@ TEST(StabilityDiagramResults, CsvAndJsonHoldBothBranchesAndThePlotIsMade) {
   EXPECT_TRUE(j["rigid"]["amplitude_end_mm_from_large"][6].is_null());  // 260 km/h stopped
   EXPECT_NEAR(j["rigid"]["amplitude_end_mm_from_large"][7].get<double>(), 2.0, 1e-12);
 
-  const test::RunResult plot =
-      test::RunShell("/usr/bin/python3 '" + std::string(FERRO_SOURCE_DIR) + "/scripts/plot_stability_diagram.py' '" +
-                     dir.string() + "'");
+  const test::RunResult plot = test::RunShell("/usr/bin/python3 '" + std::string(FERRO_SOURCE_DIR) +
+                                              "/scripts/plot_stability_diagram.py' '" + dir.string() + "'");
   ASSERT_EQ(plot.exit_code, 0) << plot.output;
   EXPECT_TRUE(test::IsPngFile((dir / "stability_diagram.png").string())) << plot.output;
 }
@@ -93,9 +92,8 @@ TEST(StabilityDiagramResults, PlotReportsAMalformedRowWithLineAndColumn) {
       << "speed_kmh,track,branch,initial_offset_mm,stable,decay_rate,verdicts,amplitude_end_mm,duration_s\n"
          "140.000,rigid,small,0.5,1,1,\"decaying\",0.001,6.000\n"
          "160.000,rigid,small,0.5,1,1,\"decaying\",one,6.000\n";
-  const test::RunResult plot =
-      test::RunShell("/usr/bin/python3 '" + std::string(FERRO_SOURCE_DIR) + "/scripts/plot_stability_diagram.py' '" +
-                     dir.string() + "'");
+  const test::RunResult plot = test::RunShell("/usr/bin/python3 '" + std::string(FERRO_SOURCE_DIR) +
+                                              "/scripts/plot_stability_diagram.py' '" + dir.string() + "'");
   EXPECT_EQ(plot.exit_code, 2) << plot.output;
   EXPECT_NE(plot.output.find("stability_diagram.csv:3:8: amplitude_end_mm: expected a number, got 'one'"),
             std::string::npos)

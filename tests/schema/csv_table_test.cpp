@@ -17,8 +17,8 @@ std::vector<std::string> Errors(const Diagnostics& d) {
 TEST(CsvTable, ReadsHeaderRowsAndLines) {
   Diagnostics d;
   CsvTable t;
-  const bool ok = ParseCsvTable("\xEF\xBB\xBF# comment\n a , b\r\n\n1, 2.5e3\r\n  # another\n-3,+4\n",
-                                "t.csv", {"a", "b"}, "key", &d, &t);
+  const bool ok = ParseCsvTable("\xEF\xBB\xBF# comment\n a , b\r\n\n1, 2.5e3\r\n  # another\n-3,+4\n", "t.csv",
+                                {"a", "b"}, "key", &d, &t);
   ASSERT_TRUE(ok) << d.Format();
   EXPECT_EQ(t.file, "t.csv");
   EXPECT_EQ(t.columns, (std::vector<std::string>{"a", "b"}));
@@ -41,8 +41,9 @@ TEST(CsvTable, EmptyFile) {
   CsvTable t;
   EXPECT_FALSE(ParseCsvTable("# only a comment\n", "t.csv", {"a", "b"}, "geometry.rails.left", &d, &t));
   ASSERT_EQ(Errors(d).size(), 1u);
-  EXPECT_EQ(Errors(d)[0], "t.csv: error: geometry.rails.left: the file has no header line; expected a "
-                          "header 'a,b' and data rows, got an empty file");
+  EXPECT_EQ(Errors(d)[0],
+            "t.csv: error: geometry.rails.left: the file has no header line; expected a "
+            "header 'a,b' and data rows, got an empty file");
 }
 
 TEST(CsvTable, WrongHeader) {
@@ -82,8 +83,7 @@ TEST(CsvTable, ReportsAtMostTheLimitPerFile) {
 TEST(CsvTable, UnreadableFileIsReportedWhereItWasNamed) {
   Diagnostics d;
   CsvTable t;
-  EXPECT_FALSE(ReadCsvTable("/nonexistent/x.csv", {"a"}, "geometry.rails.right",
-                            {"model.yaml", 7, 12}, &d, &t));
+  EXPECT_FALSE(ReadCsvTable("/nonexistent/x.csv", {"a"}, "geometry.rails.right", {"model.yaml", 7, 12}, &d, &t));
   ASSERT_EQ(Errors(d).size(), 1u);
   EXPECT_EQ(Errors(d)[0],
             "model.yaml:7:12: error: geometry.rails.right: cannot read the CSV file (no such file); "
@@ -94,8 +94,7 @@ TEST(CsvTable, UnreadableFileIsReportedWhereItWasNamed) {
 TEST(CsvTable, ReadsAShippedFile) {
   Diagnostics d;
   CsvTable t;
-  ASSERT_TRUE(ReadCsvTable(std::string(FERRO_TEST_DATA_DIR) + "/io/straight_12m_left.csv", {},
-                           "k", {}, &d, &t))
+  ASSERT_TRUE(ReadCsvTable(std::string(FERRO_TEST_DATA_DIR) + "/io/straight_12m_left.csv", {}, "k", {}, &d, &t))
       << d.Format();
   ASSERT_EQ(t.rows.size(), 3u);
   EXPECT_EQ(t.rows[2][0], 12.0);

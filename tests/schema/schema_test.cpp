@@ -27,8 +27,8 @@ struct Inner {
 
 struct Toy {
   std::string name{};
-  double speed{25.0};        // m/s, written in km/h
-  double offset{0.0};        // m, written in mm
+  double speed{25.0};  // m/s, written in km/h
+  double offset{0.0};  // m, written in mm
   int steps{10};
   Method method{Method::kAdams};
   std::vector<std::string> tags{"a"};
@@ -41,31 +41,62 @@ struct Toy {
 
 void DeclareToy(Archive* a, Toy* t) {
   a->Text({.key = "name", .value = &t->name, .required = true, .doc = "the name"});
-  a->Number({.key = "speed_kmh", .value = &t->speed, .noun = "a speed", .unit = kKmPerHour,
-             .range = AboveUpTo(0.0, 600.0), .doc = "running speed"});
-  a->Number({.key = "offset_mm", .value = &t->offset, .noun = "an offset", .unit = kMillimetre,
-             .range = Within(-100.0, 100.0), .doc = "lateral offset"});
+  a->Number({.key = "speed_kmh",
+             .value = &t->speed,
+             .noun = "a speed",
+             .unit = kKmPerHour,
+             .range = AboveUpTo(0.0, 600.0),
+             .doc = "running speed"});
+  a->Number({.key = "offset_mm",
+             .value = &t->offset,
+             .noun = "an offset",
+             .unit = kMillimetre,
+             .range = Within(-100.0, 100.0),
+             .doc = "lateral offset"});
   a->Integer({.key = "steps", .value = &t->steps, .min = 1, .max = 100, .doc = "steps"});
   Choice<Method>(a, "method", &t->method, {{"adams", Method::kAdams}, {"bdf", Method::kBdf}}, "the method");
-  ListField tags = ListOf("tags", &t->tags, [](Archive* i, std::string* s) { i->Text({.key = "", .value = s}); }, "tags");
+  ListField tags = ListOf(
+      "tags", &t->tags, [](Archive* i, std::string* s) { i->Text({.key = "", .value = s}); }, "tags");
   tags.scalar_is_one_item = true;
   tags.item_noun = "tag";
   a->List(tags);
-  a->List(ListOf("loads", &t->loads, [](Archive* i, double* x) {
-    i->Number({.key = "", .value = x, .noun = "a load", .unit = SiUnit("N"), .range = Above(0.0)});
-  }, "loads"));
-  a->Map({.key = "inner", .declare = [t](Archive* m) {
-            m->Number({.key = "stiffness", .value = &t->inner.stiffness, .noun = "a stiffness", .unit = SiUnit("N/m"),
-                       .range = Above(0.0), .doc = "k"});
-          },
-          .doc = "an optional part", .present = &t->inner.enabled, .absent_word = "none"});
-  a->NamedMaps(NamedMapsOf("parts", &t->parts, [](Archive* m, Inner* in) {
-    m->Number({.key = "stiffness", .value = &in->stiffness, .noun = "a stiffness", .unit = SiUnit("N/m"), .range = Above(0.0)});
-    m->Bool({.key = "enabled", .value = &in->enabled});
-  }, "named parts"));
-  a->Text({.key = "part", .value = &t->subsystem_file, .doc = "a subsystem",
-           .subsystem_overrides = &t->subsystem_overrides, .echo_when_empty = false});
-  a->Check("steps", [t] { return t->steps == 13 ? std::string("expected a lucky number of steps, got 13") : std::string(); });
+  a->List(ListOf(
+      "loads", &t->loads,
+      [](Archive* i, double* x) {
+        i->Number({.key = "", .value = x, .noun = "a load", .unit = SiUnit("N"), .range = Above(0.0)});
+      },
+      "loads"));
+  a->Map({.key = "inner",
+          .declare =
+              [t](Archive* m) {
+                m->Number({.key = "stiffness",
+                           .value = &t->inner.stiffness,
+                           .noun = "a stiffness",
+                           .unit = SiUnit("N/m"),
+                           .range = Above(0.0),
+                           .doc = "k"});
+              },
+          .doc = "an optional part",
+          .present = &t->inner.enabled,
+          .absent_word = "none"});
+  a->NamedMaps(NamedMapsOf(
+      "parts", &t->parts,
+      [](Archive* m, Inner* in) {
+        m->Number({.key = "stiffness",
+                   .value = &in->stiffness,
+                   .noun = "a stiffness",
+                   .unit = SiUnit("N/m"),
+                   .range = Above(0.0)});
+        m->Bool({.key = "enabled", .value = &in->enabled});
+      },
+      "named parts"));
+  a->Text({.key = "part",
+           .value = &t->subsystem_file,
+           .doc = "a subsystem",
+           .subsystem_overrides = &t->subsystem_overrides,
+           .echo_when_empty = false});
+  a->Check("steps",
+           [t] { return t->steps == 13 ? std::string("expected a lucky number of steps, got 13") : std::string(); });
 }
 
 struct Read {
@@ -76,13 +107,15 @@ struct Read {
 
 Read ReadToy(const std::string& yaml, const std::vector<Override>& overrides = {}) {
   Read r;
-  ParseAndReadSchema(yaml, "toy.yaml", overrides, [&](Archive* a) { DeclareToy(a, &r.toy); }, &r.d, &r.sources);
+  ParseAndReadSchema(
+      yaml, "toy.yaml", overrides, [&](Archive* a) { DeclareToy(a, &r.toy); }, &r.d, &r.sources);
   return r;
 }
 
 TEST(Schema, ReadsEveryKindAndConvertsUnitsExactlyAsWritten) {
-  const Read r = ReadToy("name: t\nspeed_kmh: 140\noffset_mm: 91.05\nsteps: 7\nmethod: bdf\ntags: [x, y]\n"
-                         "loads: [1, 2.5]\ninner: {stiffness: 3e6}\n");
+  const Read r = ReadToy(
+      "name: t\nspeed_kmh: 140\noffset_mm: 91.05\nsteps: 7\nmethod: bdf\ntags: [x, y]\n"
+      "loads: [1, 2.5]\ninner: {stiffness: 3e6}\n");
   ASSERT_FALSE(r.d.has_errors()) << r.d.Format();
   EXPECT_EQ(r.toy.speed, 140.0 / 3.6);    // bit-exact: divided by 3.6 (140 · (1/3.6) differs)
   EXPECT_EQ(r.toy.offset, 1e-3 * 91.05);  // bit-exact (91.05 / 1e3 differs)
@@ -108,11 +141,14 @@ TEST(Schema, EveryProblemIsReportedWithLineKeyExpectedAndGot) {
   const std::string all = r.d.Format();
   EXPECT_EQ(r.d.error_count(), 7) << all;
   EXPECT_NE(all.find("toy.yaml:1:12: error: speed_kmh: expected a speed in km/h within (0, 600], got '700'"),
-            std::string::npos) << all;
+            std::string::npos)
+      << all;
   EXPECT_NE(all.find("toy.yaml:2:12: error: offset_mm: expected an offset in mm within [-100, 100], got '91.05x'"),
-            std::string::npos) << all;
+            std::string::npos)
+      << all;
   EXPECT_NE(all.find("steps: expected an integer within [1, 100], got '2.5'"), std::string::npos) << all;
-  EXPECT_NE(all.find("method: expected one of {adams, bdf}, got 'bfd'; hint: did you mean 'bdf'?"), std::string::npos) << all;
+  EXPECT_NE(all.find("method: expected one of {adams, bdf}, got 'bfd'; hint: did you mean 'bdf'?"), std::string::npos)
+      << all;
   EXPECT_NE(all.find("toy.yaml:5:1: error: unknown key 'stepz' (did you mean 'steps'?)"), std::string::npos) << all;
   EXPECT_NE(all.find("inner: expected a map with keys {stiffness} or 'none', got"), std::string::npos) << all;
   EXPECT_NE(all.find("missing required key 'name'"), std::string::npos) << all;
@@ -125,8 +161,9 @@ TEST(Schema, CrossKeyChecksRunOnlyOnGivenKeys) {
 }
 
 TEST(Schema, EchoReadsBackAsTheSameSpec) {
-  const Read first = ReadToy("name: 'a: b'\nspeed_kmh: 123.4\noffset_mm: -0.3\nmethod: bdf\ntags: [x]\nloads: [5]\n"
-                             "inner: none\n");
+  const Read first = ReadToy(
+      "name: 'a: b'\nspeed_kmh: 123.4\noffset_mm: -0.3\nmethod: bdf\ntags: [x]\nloads: [5]\n"
+      "inner: none\n");
   ASSERT_FALSE(first.d.has_errors()) << first.d.Format();
   Toy copy = first.toy;
   const std::string echo = EchoSchema([&](Archive* a) { DeclareToy(a, &copy); });
@@ -143,7 +180,8 @@ TEST(Schema, EchoReadsBackAsTheSameSpec) {
 }
 
 TEST(Schema, OverridesApplyAndThoseIntoASubsystemAreHandedOn) {
-  const Read r = ReadToy("name: t\npart: p.yaml\n", {{"speed_kmh", "36"}, {"part.bodies[0].mass", "5"}, {"part", "q.yaml"}});
+  const Read r =
+      ReadToy("name: t\npart: p.yaml\n", {{"speed_kmh", "36"}, {"part.bodies[0].mass", "5"}, {"part", "q.yaml"}});
   ASSERT_FALSE(r.d.has_errors()) << r.d.Format();
   EXPECT_EQ(r.toy.speed, 10.0);
   EXPECT_EQ(r.toy.subsystem_file, "q.yaml");
@@ -165,9 +203,9 @@ TEST(Schema, NamedMapsKeepTheirOrderAndEchoBack) {
   const std::string echo = EchoSchema([&](Archive* a) { DeclareToy(a, &r.toy); });
   EXPECT_NE(echo.find("parts:\n  B:\n    stiffness: 7\n    enabled: true\n  A:\n"), std::string::npos) << echo;
   const std::string typo = ReadToy("name: t\nparts: {B: {stifness: 1}}\n").d.Format();
-  EXPECT_NE(typo.find(
-                "toy.yaml:2:13: error: parts.B: unknown key 'stifness' (did you mean 'stiffness'?)"),
-            std::string::npos) << typo;
+  EXPECT_NE(typo.find("toy.yaml:2:13: error: parts.B: unknown key 'stifness' (did you mean 'stiffness'?)"),
+            std::string::npos)
+      << typo;
 }
 
 TEST(Schema, SourcesLocateKeysAndFallBackToTheirParent) {
@@ -189,22 +227,21 @@ TEST(Schema, KeyReferenceListsEveryKeyWithTypeDefaultAndRange) {
   EXPECT_NE(doc.find("| `tags` | list of tag (text) | `[a]` | tags |"), std::string::npos) << doc;
 }
 
-
 /* A second toy for the number lists, optional keys, keys by type and flow-style maps. */
 enum class Shape { kCircle, kBox, kDot };
 
 struct Part {
   Shape shape{Shape::kCircle};
-  double radius{1.0};                  // circle
-  std::array<double, 3> size{1, 1, 1}; // box: [x, y, z] or {x, y, z}
-  std::optional<double> fillet{};      // box
+  double radius{1.0};                   // circle
+  std::array<double, 3> size{1, 1, 1};  // box: [x, y, z] or {x, y, z}
+  std::optional<double> fillet{};       // box
 };
 
 struct Toy2 {
-  std::array<double, 3> at{0.0, 0.0, 0.0};     // m
+  std::array<double, 3> at{0.0, 0.0, 0.0};          // m
   std::array<double, 6> inertia{1, 1, 1, 0, 0, 0};  // [Ixx, Iyy, Izz] or {ixx, …, iyz}
-  std::array<double, 4> grid{1, 0, 0, 1};       // 2 rows of 2
-  std::array<double, 2> angles{0.0, 0.0};       // rad, written in degrees
+  std::array<double, 4> grid{1, 0, 0, 1};           // 2 rows of 2
+  std::array<double, 2> angles{0.0, 0.0};           // rad, written in degrees
   std::optional<double> length{};
   bool a_given{false}, b_given{false};
   double a{0.0}, b{0.0};
@@ -214,34 +251,54 @@ struct Toy2 {
 void DeclarePart(Archive* a, Part* p) {
   Choice<Shape>(a, "shape", &p->shape, {{"circle", Shape::kCircle}, {"box", Shape::kBox}, {"dot", Shape::kDot}},
                 "the shape", true);
-  VariantOf(a, "shape", p->shape, {{"circle", Shape::kCircle}, {"box", Shape::kBox}, {"dot", Shape::kDot}},
-            [p](Shape s, Archive* x) {
-              if (s == Shape::kCircle) x->Number({.key = "radius", .value = &p->radius, .range = Above(0.0), .doc = "r"});
-              if (s == Shape::kBox) {
-                x->Numbers({.key = "size", .values = p->size.data(), .count = 3, .unit = SiUnit("m"), .doc = "edges",
-                            .components = {"x", "y", "z"}});
-                OptionalValue(x, "fillet", &p->fillet, 0.0, [](Archive* y, double* v) {
-                  y->Number({.key = "fillet", .value = v, .doc = "rounded edges"});
-                }, "sharp");
-              }
-            },
-            "part");
+  VariantOf(
+      a, "shape", p->shape, {{"circle", Shape::kCircle}, {"box", Shape::kBox}, {"dot", Shape::kDot}},
+      [p](Shape s, Archive* x) {
+        if (s == Shape::kCircle) x->Number({.key = "radius", .value = &p->radius, .range = Above(0.0), .doc = "r"});
+        if (s == Shape::kBox) {
+          x->Numbers({.key = "size",
+                      .values = p->size.data(),
+                      .count = 3,
+                      .unit = SiUnit("m"),
+                      .doc = "edges",
+                      .components = {"x", "y", "z"}});
+          OptionalValue(
+              x, "fillet", &p->fillet, 0.0,
+              [](Archive* y, double* v) { y->Number({.key = "fillet", .value = v, .doc = "rounded edges"}); }, "sharp");
+        }
+      },
+      "part");
 }
 
 void DeclareToy2(Archive* a, Toy2* t) {
   a->Numbers({.key = "at", .values = t->at.data(), .count = 3, .unit = SiUnit("m"), .doc = "a point"});
-  a->Numbers({.key = "inertia", .values = t->inertia.data(), .count = 3, .unit = SiUnit("kg m²"), .range = AtLeast(0.0),
-              .doc = "moments", .components = {"ixx", "iyy", "izz", "ixy", "ixz", "iyz"}, .required_components = 3});
+  a->Numbers({.key = "inertia",
+              .values = t->inertia.data(),
+              .count = 3,
+              .unit = SiUnit("kg m²"),
+              .range = AtLeast(0.0),
+              .doc = "moments",
+              .components = {"ixx", "iyy", "izz", "ixy", "ixz", "iyz"},
+              .required_components = 3});
   a->Numbers({.key = "grid", .values = t->grid.data(), .count = 4, .doc = "a 2×2 matrix", .columns = 2});
-  a->Map({.key = "flow", .declare = [t](Archive* m) {
-            m->Numbers({.key = "angles_deg", .values = t->angles.data(), .count = 2, .unit = kDegree, .doc = "angles"});
-          },
-          .doc = "a one-line map", .flow_style = true});
-  OptionalValue(a, "length", &t->length, 0.0, [](Archive* x, double* v) {
-    x->Number({.key = "length", .value = v, .unit = SiUnit("m"), .range = AtLeast(0.0), .doc = "l"});
-  }, "computed");
-  a->Optional({.key = "a", .present = &t->a_given, .declare = [t](Archive* x) { x->Number({.key = "a", .value = &t->a}); }});
-  a->Optional({.key = "b", .present = &t->b_given, .declare = [t](Archive* x) { x->Number({.key = "b", .value = &t->b}); }});
+  a->Map({.key = "flow",
+          .declare =
+              [t](Archive* m) {
+                m->Numbers(
+                    {.key = "angles_deg", .values = t->angles.data(), .count = 2, .unit = kDegree, .doc = "angles"});
+              },
+          .doc = "a one-line map",
+          .flow_style = true});
+  OptionalValue(
+      a, "length", &t->length, 0.0,
+      [](Archive* x, double* v) {
+        x->Number({.key = "length", .value = v, .unit = SiUnit("m"), .range = AtLeast(0.0), .doc = "l"});
+      },
+      "computed");
+  a->Optional(
+      {.key = "a", .present = &t->a_given, .declare = [t](Archive* x) { x->Number({.key = "a", .value = &t->a}); }});
+  a->Optional(
+      {.key = "b", .present = &t->b_given, .declare = [t](Archive* x) { x->Number({.key = "b", .value = &t->b}); }});
   ExactlyOne(a, {{"a", &t->a_given}, {"b", &t->b_given}});
   a->List(ListOf("parts", &t->parts, DeclarePart, "parts"));
 }
@@ -254,17 +311,19 @@ struct Read2 {
 
 Read2 ReadToy2(const std::string& yaml) {
   Read2 r;
-  ParseAndReadSchema(yaml, "toy2.yaml", {}, [&](Archive* a) { DeclareToy2(a, &r.toy); }, &r.d, &r.sources);
+  ParseAndReadSchema(
+      yaml, "toy2.yaml", {}, [&](Archive* a) { DeclareToy2(a, &r.toy); }, &r.d, &r.sources);
   return r;
 }
 
 TEST(SchemaNumbers, ListsRowsAndComponentMapsReadWithTheirUnits) {
-  const Read2 r = ReadToy2("at: [1, 2.5, -3]\ninertia: {ixx: 4, iyy: 5, izz: 6, ixz: 0.5}\ngrid: [[1, 2], [3, 4]]\n"
-                           "flow: {angles_deg: [90, 180]}\na: 1\n");
+  const Read2 r = ReadToy2(
+      "at: [1, 2.5, -3]\ninertia: {ixx: 4, iyy: 5, izz: 6, ixz: 0.5}\ngrid: [[1, 2], [3, 4]]\n"
+      "flow: {angles_deg: [90, 180]}\na: 1\n");
   ASSERT_FALSE(r.d.has_errors()) << r.d.Format();
   EXPECT_EQ(r.toy.at, (std::array<double, 3>{1.0, 2.5, -3.0}));
   EXPECT_EQ(r.toy.inertia, (std::array<double, 6>{4, 5, 6, 0, 0.5, 0}));
-  EXPECT_EQ(r.toy.grid, (std::array<double, 4>{1, 2, 3, 4}));  // row-major
+  EXPECT_EQ(r.toy.grid, (std::array<double, 4>{1, 2, 3, 4}));     // row-major
   EXPECT_EQ(r.toy.angles[0], 90.0 * (std::numbers::pi / 180.0));  // bit-exact: x · (π/180)
   EXPECT_EQ(r.toy.angles[1], std::numbers::pi);
   const Read2 list = ReadToy2("inertia: [7, 8, 9]\na: 1\n");
@@ -277,18 +336,23 @@ TEST(SchemaNumbers, EveryShapeErrorNamesTheKeyOrTheItem) {
   const std::string all = r.d.Format();
   EXPECT_EQ(r.d.error_count(), 4) << all;
   EXPECT_NE(all.find("toy2.yaml:1:5: error: at: expected a list of 3 numbers in m, got a sequence of 2 items"),
-            std::string::npos) << all;
-  EXPECT_NE(all.find("toy2.yaml:2:14: error: inertia[1]: expected a number in kg m² ≥ 0, got '-2'"), std::string::npos) << all;
+            std::string::npos)
+      << all;
+  EXPECT_NE(all.find("toy2.yaml:2:14: error: inertia[1]: expected a number in kg m² ≥ 0, got '-2'"), std::string::npos)
+      << all;
   EXPECT_NE(all.find("toy2.yaml:3:16: error: grid[1]: expected a list of 2 numbers, got a sequence of 1 item"),
-            std::string::npos) << all;
+            std::string::npos)
+      << all;
   EXPECT_NE(all.find("flow.angles_deg[1]: expected a number in deg, got 'x'"), std::string::npos) << all;
   const std::string map = ReadToy2("inertia: {ixx: 1, iyy: 1, izzz: 1}\na: 1\n").d.Format();
   EXPECT_NE(map.find("toy2.yaml:1:1: error: inertia: missing required key 'izz'"), std::string::npos) << map;
   EXPECT_NE(map.find("unknown key 'izzz' (did you mean 'izz'?)"), std::string::npos) << map;
   const std::string neither = ReadToy2("inertia: heavy\na: 1\n").d.Format();
-  EXPECT_NE(neither.find("inertia: expected a list of 3 numbers in kg m² ≥ 0 or a map with keys {ixx, iyy, izz, ixy, ixz, "
-                         "iyz}, got 'heavy'"),
-            std::string::npos) << neither;
+  EXPECT_NE(
+      neither.find("inertia: expected a list of 3 numbers in kg m² ≥ 0 or a map with keys {ixx, iyy, izz, ixy, ixz, "
+                   "iyz}, got 'heavy'"),
+      std::string::npos)
+      << neither;
 }
 
 TEST(SchemaOptional, AbsentKeysStayAbsentAndExactlyOneOfTwoIsChecked) {
@@ -301,36 +365,42 @@ TEST(SchemaOptional, AbsentKeysStayAbsentAndExactlyOneOfTwoIsChecked) {
   ASSERT_FALSE(l.d.has_errors()) << l.d.Format();
   ASSERT_TRUE(l.toy.length.has_value());
   EXPECT_EQ(*l.toy.length, 3.0);
-  EXPECT_NE(ReadToy2("at: [0, 0, 0]\n").d.Format().find("toy2.yaml:1:1: error: expected exactly one of {a, b}, got none"),
-            std::string::npos);
+  EXPECT_NE(
+      ReadToy2("at: [0, 0, 0]\n").d.Format().find("toy2.yaml:1:1: error: expected exactly one of {a, b}, got none"),
+      std::string::npos);
   EXPECT_NE(ReadToy2("a: 1\nb: 2\n").d.Format().find("expected exactly one of {a, b}, got {a, b}"), std::string::npos);
   EXPECT_NE(ReadToy2("a: 1\nlength: -1\n").d.Format().find("length: expected a number in m ≥ 0, got '-1'"),
             std::string::npos);
 }
 
 TEST(SchemaVariant, EachChoiceReadsItsOwnKeysAndNamesTheOwnersOfOthers) {
-  const Read2 r = ReadToy2("a: 1\nparts:\n  - {shape: box, size: {x: 2, z: 3}, fillet: 0.1}\n  - {shape: circle, radius: 4}\n"
-                           "  - {shape: dot}\n");
+  const Read2 r = ReadToy2(
+      "a: 1\nparts:\n  - {shape: box, size: {x: 2, z: 3}, fillet: 0.1}\n  - {shape: circle, radius: 4}\n"
+      "  - {shape: dot}\n");
   ASSERT_FALSE(r.d.has_errors()) << r.d.Format();
   ASSERT_EQ(r.toy.parts.size(), 3u);
   EXPECT_EQ(r.toy.parts[0].size, (std::array<double, 3>{2, 1, 3}));
   EXPECT_EQ(r.toy.parts[0].fillet, 0.1);
   EXPECT_EQ(r.toy.parts[1].radius, 4.0);
-  const Read2 bad = ReadToy2("a: 1\nparts:\n  - {shape: circle, radius: 1, size: [1, 1, 1]}\n  - {shape: dot, fillet: 1}\n"
-                             "  - {shape: blob, radius: 1}\n  - {shape: box, radus: 1}\n");
+  const Read2 bad = ReadToy2(
+      "a: 1\nparts:\n  - {shape: circle, radius: 1, size: [1, 1, 1]}\n  - {shape: dot, fillet: 1}\n"
+      "  - {shape: blob, radius: 1}\n  - {shape: box, radus: 1}\n");
   const std::string all = bad.d.Format();
   EXPECT_EQ(bad.d.error_count(), 4) << all;
   EXPECT_NE(all.find("toy2.yaml:3:32: error: parts[0].size: 'size' is not a key of a circle part; it applies to {box}"),
-            std::string::npos) << all;
-  EXPECT_NE(all.find("parts[1].fillet: 'fillet' is not a key of a dot part; it applies to {box}"), std::string::npos) << all;
+            std::string::npos)
+      << all;
+  EXPECT_NE(all.find("parts[1].fillet: 'fillet' is not a key of a dot part; it applies to {box}"), std::string::npos)
+      << all;
   // An unknown choice is reported once, by the discriminator; its keys are not read.
   EXPECT_NE(all.find("parts[2].shape: expected one of {circle, box, dot}, got 'blob'"), std::string::npos) << all;
   EXPECT_NE(all.find("parts[3]: unknown key 'radus' (did you mean 'radius'?)"), std::string::npos) << all;
 }
 
 TEST(SchemaVariant, EchoWritesTheChosenKeysAndReadsBack) {
-  Read2 r = ReadToy2("at: [0.1, 0, 0]\ninertia: [1, 2, 3]\nflow: {angles_deg: [45, 0]}\nb: 5\nparts:\n"
-                     "  - {shape: box, size: [1, 2, 3]}\n  - {shape: circle, radius: 0.5}\n");
+  Read2 r = ReadToy2(
+      "at: [0.1, 0, 0]\ninertia: [1, 2, 3]\nflow: {angles_deg: [45, 0]}\nb: 5\nparts:\n"
+      "  - {shape: box, size: [1, 2, 3]}\n  - {shape: circle, radius: 0.5}\n");
   ASSERT_FALSE(r.d.has_errors()) << r.d.Format();
   const std::string echo = EchoSchema([&](Archive* a) { DeclareToy2(a, &r.toy); });
   EXPECT_NE(echo.find("inertia: {ixx: 1, iyy: 2, izz: 3, ixy: 0, ixz: 0, iyz: 0}\n"), std::string::npos) << echo;
@@ -338,7 +408,8 @@ TEST(SchemaVariant, EchoWritesTheChosenKeysAndReadsBack) {
   EXPECT_NE(echo.find("flow: {angles_deg: [45, 0]}\n"), std::string::npos) << echo;
   EXPECT_EQ(echo.find("length"), std::string::npos) << echo;  // absent optional keys are left out
   EXPECT_EQ(echo.find("\na:"), std::string::npos) << echo;
-  EXPECT_NE(echo.find("  - shape: box\n    size: [1, 2, 3]\n  - shape: circle\n    radius: 0.5\n"), std::string::npos) << echo;
+  EXPECT_NE(echo.find("  - shape: box\n    size: [1, 2, 3]\n  - shape: circle\n    radius: 0.5\n"), std::string::npos)
+      << echo;
   const Read2 back = ReadToy2(echo);
   ASSERT_FALSE(back.d.has_errors()) << back.d.Format() << echo;
   EXPECT_EQ(back.toy.angles, r.toy.angles);
@@ -350,9 +421,11 @@ TEST(SchemaVariant, EchoWritesTheChosenKeysAndReadsBack) {
 TEST(SchemaVariant, KeyReferenceGroupsChoicesByTheirKeys) {
   Toy2 toy;
   const std::string doc = DocumentSchema("Toy2", [&](Archive* a) { DeclareToy2(a, &toy); });
-  EXPECT_NE(doc.find("| `inertia` | list of 3 numbers or map {ixx, iyy, izz, ixy, ixz, iyz}, kg m², ≥ 0 | `{ixx: 1, iyy: 1, "
-                     "izz: 1, ixy: 0, ixz: 0, iyz: 0}` | moments |"),
-            std::string::npos) << doc;
+  EXPECT_NE(
+      doc.find("| `inertia` | list of 3 numbers or map {ixx, iyy, izz, ixy, ixz, iyz}, kg m², ≥ 0 | `{ixx: 1, iyy: 1, "
+               "izz: 1, ixy: 0, ixz: 0, iyz: 0}` | moments |"),
+      std::string::npos)
+      << doc;
   EXPECT_NE(doc.find("| `grid` | 2 rows of 2 numbers | `[[1, 0], [0, 1]]` | a 2×2 matrix |"), std::string::npos) << doc;
   EXPECT_NE(doc.find("| `length` | number, m, ≥ 0 | computed | l |"), std::string::npos) << doc;
   EXPECT_NE(doc.find("**`parts[] (shape: circle)`**"), std::string::npos) << doc;
@@ -384,9 +457,9 @@ void DeclareExtra(Archive* a, Extra* e) {
   a->Numbers({.key = "v", .values = e->v, .count = 3, .unit = SiUnit("N"), .doc = "a vector"});
   static const std::vector<std::string> kColumns = {"a", "b"};
   a->Table({.key = "table", .columns = &kColumns, .rows = &e->rows, .row_where = &e->row_where, .file = &e->file});
-  NamedMapsField parts = NamedMapsOf("parts", &e->parts, [](Archive* m, Inner* in) {
-    m->Number({.key = "stiffness", .value = &in->stiffness});
-  }, "parts");
+  NamedMapsField parts = NamedMapsOf(
+      "parts", &e->parts, [](Archive* m, Inner* in) { m->Number({.key = "stiffness", .value = &in->stiffness}); },
+      "parts");
   parts.min_entries = 1;
   a->NamedMaps(parts);
   a->Map({.key = "at", .declare = [e](Archive* m) { m->Locate("", &e->where); }});
@@ -395,8 +468,9 @@ void DeclareExtra(Archive* a, Extra* e) {
 TEST(Schema, HintsTablesWarningsLocationsAndNamedMapsInAStdMap) {
   Extra e;
   Diagnostics d;
-  ParseAndReadSchema("k: 20\nv: [1, 2, 3]\ntable: [[1, 2], [3, 4]]\nparts: {b: {stiffness: 2}, a: {}}\nat: {}\n",
-                     "x.yaml", {}, [&](Archive* a) { DeclareExtra(a, &e); }, &d);
+  ParseAndReadSchema(
+      "k: 20\nv: [1, 2, 3]\ntable: [[1, 2], [3, 4]]\nparts: {b: {stiffness: 2}, a: {}}\nat: {}\n", "x.yaml", {},
+      [&](Archive* a) { DeclareExtra(a, &e); }, &d);
   ASSERT_FALSE(d.has_errors()) << d.Format();
   EXPECT_FALSE(e.has_gap);
   EXPECT_NE(d.Format().find("x.yaml:1:4: warning: k: large k"), std::string::npos) << d.Format();
@@ -412,14 +486,20 @@ TEST(Schema, HintsTablesWarningsLocationsAndNamedMapsInAStdMap) {
   EXPECT_NE(echo.find("v: [1, 2, 3]\ntable:\n  - [1, 2]\n  - [3, 4]\n"), std::string::npos) << echo;
   Extra bad;
   Diagnostics b;
-  ParseAndReadSchema("gap: 1\nk: 0\nv: [1, 2]\ntable: [[1], [1, x]]\nparts: {}\n", "x.yaml", {},
-                     [&](Archive* a) { DeclareExtra(a, &bad); }, &b);
+  ParseAndReadSchema(
+      "gap: 1\nk: 0\nv: [1, 2]\ntable: [[1], [1, x]]\nparts: {}\n", "x.yaml", {},
+      [&](Archive* a) { DeclareExtra(a, &bad); }, &b);
   EXPECT_TRUE(bad.has_gap);
   const std::string all = b.Format();
-  EXPECT_NE(all.find("x.yaml:2:4: error: k: expected a number > 0, got '0'; hint: k carries the load"), std::string::npos) << all;
-  EXPECT_NE(all.find("x.yaml:3:4: error: v: expected a list of 3 numbers in N, got a sequence of 2 items"), std::string::npos) << all;
+  EXPECT_NE(all.find("x.yaml:2:4: error: k: expected a number > 0, got '0'; hint: k carries the load"),
+            std::string::npos)
+      << all;
+  EXPECT_NE(all.find("x.yaml:3:4: error: v: expected a list of 3 numbers in N, got a sequence of 2 items"),
+            std::string::npos)
+      << all;
   EXPECT_NE(all.find("x.yaml:4:9: error: table[0]: expected a row of 2 numbers [a, b], got a sequence of 1 item"),
-            std::string::npos) << all;
+            std::string::npos)
+      << all;
   EXPECT_NE(all.find("x.yaml:4:18: error: table[1][1]: expected a number, got 'x'"), std::string::npos) << all;
   EXPECT_NE(all.find("x.yaml:5:1: error: parts: expected at least one entry, got none"), std::string::npos) << all;
 }

@@ -78,8 +78,8 @@ TEST(YamlUtil, DidYouMean) {
   EXPECT_EQ(ClosestMatch("densty", keys).value_or(""), "density");
   EXPECT_EQ(ClosestMatch("e", keys).value_or(""), "E");
   EXPECT_EQ(ClosestMatch("Iyz", keys).value_or(""), "Iyy");
-  EXPECT_FALSE(ClosestMatch("X", keys).has_value());        // one letter: only a case change
-  EXPECT_FALSE(ClosestMatch("curvature", keys).has_value()); // nothing close
+  EXPECT_FALSE(ClosestMatch("X", keys).has_value());          // one letter: only a case change
+  EXPECT_FALSE(ClosestMatch("curvature", keys).has_value());  // nothing close
 }
 
 TEST(YamlUtil, StrictNumbers) {
@@ -96,8 +96,8 @@ TEST(YamlUtil, StrictNumbers) {
 }
 
 TEST(YamlUtil, FormattedNumbersReadBackExactly) {
-  for (const double v : {0.0, -0.0, 9.81, 200e9, 7.686e-3, 0.03055e-3, 4783539.0, 1.0 / 3.0,
-                         -112500.0, 1e-300, std::numeric_limits<double>::max()}) {
+  for (const double v : {0.0, -0.0, 9.81, 200e9, 7.686e-3, 0.03055e-3, 4783539.0, 1.0 / 3.0, -112500.0, 1e-300,
+                         std::numeric_limits<double>::max()}) {
     const std::string text = FormatDouble(v);
     ASSERT_TRUE(ParseFiniteDouble(text).has_value()) << text;
     EXPECT_EQ(*ParseFiniteDouble(text), v) << text;
@@ -109,8 +109,8 @@ TEST(YamlUtil, FormattedStringsReadBackExactly) {
   EXPECT_EQ(FormatYamlString("UIC60"), "UIC60");
   EXPECT_EQ(FormatYamlString("true"), "\"true\"");
   EXPECT_EQ(FormatYamlString("Foundation 1"), "\"Foundation 1\"");
-  for (const std::string s : {"UIC60", "", "true", "Null", "60", "a: b", "x #y", "two\nlines",
-                              "quote\"back\\slash", "-lead", "tab\there", "/abs/path.csv"}) {
+  for (const std::string s : {"UIC60", "", "true", "Null", "60", "a: b", "x #y", "two\nlines", "quote\"back\\slash",
+                              "-lead", "tab\there", "/abs/path.csv"}) {
     Diagnostics d;
     YamlNode root;
     ASSERT_TRUE(ParseYaml("k: " + FormatYamlString(s) + "\n", "f", &d, &root)) << s;

@@ -105,9 +105,10 @@ TEST(AlignmentCircle, PointsLieOnTheCircleOfRadiusR) {
   const RailCurve right(g.right);
   for (double si = 0.0; si <= 400.0; si += 0.37)
     max_rel_curve = std::max(max_rel_curve, std::abs((right.Evaluate(si).p_W - centre).norm() - (R + 0.75)) / R);
-  std::printf("[ alignment ] circle R = %g m: max |r - R|/R centreline %.2e, rails %.2e, RailCurve between 5 m "
-              "samples %.2e\n",
-              R, max_rel, max_rel_rails, max_rel_curve);
+  std::printf(
+      "[ alignment ] circle R = %g m: max |r - R|/R centreline %.2e, rails %.2e, RailCurve between 5 m "
+      "samples %.2e\n",
+      R, max_rel, max_rel_rails, max_rel_curve);
   // Quadrature exact to round-off (8-point Gauss on an analytic integrand, κh = 0.017): 1e-12.
   EXPECT_LE(max_rel, 1e-12 * TolScale());
   EXPECT_LE(max_rel_rails, 1e-12 * TolScale());
@@ -131,8 +132,10 @@ void ClothoidEnd(double L, double R, double* x, double* y) {
     const double term = std::pow(a, k) * std::pow(L, 2 * k + 1) / (fact * (2 * k + 1));
     const int n = k / 2;
     const double sign = (n % 2 == 0) ? 1.0 : -1.0;
-    if (k % 2 == 0) *x += sign * term;
-    else *y += sign * term;
+    if (k % 2 == 0)
+      *x += sign * term;
+    else
+      *y += sign * term;
   }
 }
 
@@ -158,10 +161,11 @@ TEST(AlignmentClothoid, CurvatureLinearEndHeadingAndFresnelPosition) {
   double x = 0.0, y = 0.0;
   ClothoidEnd(L, R, &x, &y);
   const AlignmentPoint end = a.Evaluate(L0 + L);
-  std::printf("[ alignment ] clothoid L = %g m to R = %g m: max |κ - linear| %.2e 1/m; end heading %.17g vs L/(2R) "
-              "= %.17g; end position (%.12f, %.12f) vs Fresnel (%.12f, %.12f), error %.2e m\n",
-              L, R, max_dev, end.heading, L / (2 * R), end.p_W.x(), end.p_W.y(), L0 + x, y,
-              (end.p_W - Vec3(L0 + x, y, 0.0)).norm());
+  std::printf(
+      "[ alignment ] clothoid L = %g m to R = %g m: max |κ - linear| %.2e 1/m; end heading %.17g vs L/(2R) "
+      "= %.17g; end position (%.12f, %.12f) vs Fresnel (%.12f, %.12f), error %.2e m\n",
+      L, R, max_dev, end.heading, L / (2 * R), end.p_W.x(), end.p_W.y(), L0 + x, y,
+      (end.p_W - Vec3(L0 + x, y, 0.0)).norm());
   // Round-off of atan2 differences over 1 m: ≈ 1e-16 rad/m; 1e-13 1/m is 1e-10 of 1/R.
   EXPECT_LE(max_dev, 1e-13 * TolScale());
   EXPECT_NEAR(end.heading, L / (2 * R), 1e-15 * TolScale());
@@ -171,8 +175,8 @@ TEST(AlignmentClothoid, CurvatureLinearEndHeadingAndFresnelPosition) {
 }
 
 TEST(AlignmentTransitions, EveryLawHasConsistentIntegralSlopeAndEndHeading) {
-  for (TransitionShape shape : {TransitionShape::kLinear, TransitionShape::kBloss, TransitionShape::kCosine,
-                                TransitionShape::kSinusoidal}) {
+  for (TransitionShape shape :
+       {TransitionShape::kLinear, TransitionShape::kBloss, TransitionShape::kCosine, TransitionShape::kSinusoidal}) {
     EXPECT_NEAR(TransitionValue(shape, 0.0), 0.0, 1e-15);
     EXPECT_NEAR(TransitionValue(shape, 1.0), 1.0, 1e-15);
     double max_slope = 0.0;
@@ -192,8 +196,8 @@ TEST(AlignmentTransitions, EveryLawHasConsistentIntegralSlopeAndEndHeading) {
     const Alignment a = InitOrFail(spec);
     const double expected = 20.0 / 2000.0 + 80.0 * 0.5 * (1.0 / 2000.0 + 1.0 / 500.0);
     EXPECT_NEAR(a.Evaluate(100.0).heading, expected, 1e-15 * TolScale());
-    EXPECT_NEAR(a.Evaluate(60.0).curvature,
-                1.0 / 2000.0 + (1.0 / 500.0 - 1.0 / 2000.0) * TransitionValue(shape, 0.5), 1e-16);
+    EXPECT_NEAR(a.Evaluate(60.0).curvature, 1.0 / 2000.0 + (1.0 / 500.0 - 1.0 / 2000.0) * TransitionValue(shape, 0.5),
+                1e-16);
   }
 }
 
@@ -227,10 +231,11 @@ TEST(AlignmentCant, RampHeightDifferenceAndRailFrames) {
       if (s >= 110.0) max_tilt = std::max(max_tilt, std::abs(R.col(2).z() - std::cos(std::asin(0.1 / e))));
     }
   }
-  std::printf("[ alignment ] cant ramp 0 -> 100 mm over 60 m: max |dz - D(s)| %.2e m; frames: max |RᵀR - I| %.2e; "
-              "max |t - (dp/ds)/|dp/ds|| %.2e; max |b·z - cos φ| %.2e\n",
-              max_err, max_frame, max_fd, max_tilt);
-  EXPECT_LE(max_err, 1e-14 * TolScale());   // e·sin(asin(D/e)): two roundings
+  std::printf(
+      "[ alignment ] cant ramp 0 -> 100 mm over 60 m: max |dz - D(s)| %.2e m; frames: max |RᵀR - I| %.2e; "
+      "max |t - (dp/ds)/|dp/ds|| %.2e; max |b·z - cos φ| %.2e\n",
+      max_err, max_frame, max_fd, max_tilt);
+  EXPECT_LE(max_err, 1e-14 * TolScale());    // e·sin(asin(D/e)): two roundings
   EXPECT_LE(max_frame, 1e-14 * TolScale());  // normalised vectors: a few ε
   EXPECT_LE(max_fd, 1e-9 * TolScale());      // round-off of the difference above, ×50
   EXPECT_LE(max_tilt, 1e-14 * TolScale());
@@ -326,15 +331,29 @@ TEST(AlignmentBadInput, EachProblemIsRejectedWithItsKey) {
     const char* expect;
   };
   const Case cases[] = {
-      {"gap", [](AlignmentSpec* s) { s->horizontal[2].has_station = true; s->horizontal[2].station = 181.0; },
+      {"gap",
+       [](AlignmentSpec* s) {
+         s->horizontal[2].has_station = true;
+         s->horizontal[2].station = 181.0;
+       },
        "horizontal[2].station: the element does not start where the previous one ends: a gap"},
-      {"overlap", [](AlignmentSpec* s) { s->horizontal[1].has_station = true; s->horizontal[1].station = 99.0; },
+      {"overlap",
+       [](AlignmentSpec* s) {
+         s->horizontal[1].has_station = true;
+         s->horizontal[1].station = 99.0;
+       },
        "horizontal[1].station: the element does not start where the previous one ends: an overlap"},
-      {"zero length", [](AlignmentSpec* s) { s->horizontal[0].length = 0.0; }, "horizontal[0].length: expected a number > 0"},
-      {"negative length", [](AlignmentSpec* s) { s->horizontal[2].length = -5.0; }, "horizontal[2].length: expected a number > 0"},
-      {"zero radius", [](AlignmentSpec* s) { s->horizontal[2].radius = 0.0; }, "horizontal[2].radius: expected a radius != 0"},
+      {"zero length", [](AlignmentSpec* s) { s->horizontal[0].length = 0.0; },
+       "horizontal[0].length: expected a number > 0"},
+      {"negative length", [](AlignmentSpec* s) { s->horizontal[2].length = -5.0; },
+       "horizontal[2].length: expected a number > 0"},
+      {"zero radius", [](AlignmentSpec* s) { s->horizontal[2].radius = 0.0; },
+       "horizontal[2].radius: expected a radius != 0"},
       {"curvature jump at a transition",
-       [](AlignmentSpec* s) { s->horizontal[1].has_end_radius = true; s->horizontal[1].end_radius = 900.0; },
+       [](AlignmentSpec* s) {
+         s->horizontal[1].has_end_radius = true;
+         s->horizontal[1].end_radius = 900.0;
+       },
        "horizontal[1].end_radius: the transition does not join the next element continuously"},
       {"transition at the end without a radius", [](AlignmentSpec* s) { s->horizontal.pop_back(); },
        "horizontal[3].end_radius: the transition's end curvature is not known"},
@@ -344,11 +363,19 @@ TEST(AlignmentBadInput, EachProblemIsRejectedWithItsKey) {
          s->horizontal.back().length = 110.0;
        },
        "cant[0]: cant beyond the physical limit; expected |cant| <= 200 mm"},
-      {"ramp too steep", [](AlignmentSpec* s) { s->cant[0].to = 130.0; s->cant[1].from = 130.0; },
+      {"ramp too steep",
+       [](AlignmentSpec* s) {
+         s->cant[0].to = 130.0;
+         s->cant[1].from = 130.0;
+       },
        "cant[0]: the cant ramp is too steep: its steepest gradient (linear ramp) is 3.333 mm/m; expected <= 2.5 mm/m"},
       // 100 mm over 55 m: 1.82 mm/m if linear (accepted), ×1.5 at the middle of a Bloss ramp.
       {"Bloss ramp too steep",
-       [](AlignmentSpec* s) { s->cant[0].shape = TransitionShape::kBloss; s->cant[0].to = 155.0; s->cant[1].from = 155.0; },
+       [](AlignmentSpec* s) {
+         s->cant[0].shape = TransitionShape::kBloss;
+         s->cant[0].to = 155.0;
+         s->cant[1].from = 155.0;
+       },
        "cant[0]: the cant ramp is too steep: its steepest gradient (bloss ramp) is 2.727 mm/m"},
       {"cant jump", [](AlignmentSpec* s) { s->cant[1].start_value = 0.12; },
        "cant[1]: the cant jumps from 100 mm to 120 mm at station 180 m"},
@@ -356,7 +383,10 @@ TEST(AlignmentBadInput, EachProblemIsRejectedWithItsKey) {
        "cant[1].from: the range overlaps the previous one by 10 m"},
       {"cant left at the end", [](AlignmentSpec* s) { s->cant.pop_back(); },
        "cant[1]: the cant jumps from 100 mm to 0 at station 380 m (after the last range)"},
-      {"negative widening", [](AlignmentSpec* s) { s->gauge_widening = {Ramp(100.0, 180.0, 0.0, -0.01), Ramp(180.0, 200.0, -0.01, 0.0)}; },
+      {"negative widening",
+       [](AlignmentSpec* s) {
+         s->gauge_widening = {Ramp(100.0, 180.0, 0.0, -0.01), Ramp(180.0, 200.0, -0.01, 0.0)};
+       },
        "gauge_widening[0]: expected a gauge widening in [0, 30 mm]"},
   };
   for (const Case& c : cases) {

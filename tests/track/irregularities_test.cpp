@@ -51,7 +51,7 @@ TEST(IrregularityPsd, GermanCrossLevelIsTheAnglePsdTimesTrackWidthSquared) {
   for (double w : {0.05, 0.3, 1.0, 4.0}) {
     const double den = (w * w + wr * wr) * (w * w + wc * wc) * (w * w + ws * ws);
     const double angle = (av / (b * b)) * wc * wc * w * w / den;  // rad²/(rad/m)
-    const double expected = (2 * b) * (2 * b) * angle;             // c = z_l − z_r = 2b·angle
+    const double expected = (2 * b) * (2 * b) * angle;            // c = z_l − z_r = 2b·angle
     EXPECT_NEAR(IrregularityPsd(IrregularitySpectrum::kDbHigh, 0, C::kCrossLevel, w), expected, 1e-14 * expected);
     const double sv = 4.032e-7 * wc * wc / ((w * w + wr * wr) * (w * w + wc * wc));
     EXPECT_NEAR(IrregularityPsd(IrregularitySpectrum::kDbLow, 0, C::kVerticalProfile, w), sv, 1e-14 * sv);
@@ -112,8 +112,9 @@ double ExpectedWelch(const SyntheticIrregularitySpec& spec, double omega_j, doub
   double sum = 0.0;
   for (int i = 0; i <= steps; ++i) {
     const double w = w0 + i * h;
-    const double f = IrregularityPsd(spec.spectrum, spec.fra_class, spec.components[0], w) *
-                     (std::norm(HannWindowTransform(omega_j - w, ds, m)) + std::norm(HannWindowTransform(omega_j + w, ds, m)));
+    const double f =
+        IrregularityPsd(spec.spectrum, spec.fra_class, spec.components[0], w) *
+        (std::norm(HannWindowTransform(omega_j - w, ds, m)) + std::norm(HannWindowTransform(omega_j + w, ds, m)));
     sum += (i == 0 || i == steps ? 0.5 : 1.0) * f;
   }
   return 2 * ds * 0.5 * sum * h / (2 * kPi * w2);
@@ -162,10 +163,11 @@ TEST(GenerateIrregularity, WelchPsdOf64SeedsMatchesTheTargetWithinStatisticalErr
     const double sigma = std::sqrt((sum2[b] - seeds * mean * mean) / (seeds - 1));
     const double bound = 3 * sigma / std::sqrt(double{seeds});
     EXPECT_NEAR(mean, expected[b], bound) << "band of bins [" << edges[b] << ", " << edges[b + 1] << ")";
-    std::printf("band Ω [%.4f, %.4f) rad/m: mean estimate %.4e, expected %.4e, nominal S %.4e, "
-                "(mean−expected)/expected %+.2f %%, 3σ/√K %.2f %%\n",
-                edges[b] * bin, edges[b + 1] * bin, mean, expected[b], nominal[b],
-                100 * (mean - expected[b]) / expected[b], 100 * bound / expected[b]);
+    std::printf(
+        "band Ω [%.4f, %.4f) rad/m: mean estimate %.4e, expected %.4e, nominal S %.4e, "
+        "(mean−expected)/expected %+.2f %%, 3σ/√K %.2f %%\n",
+        edges[b] * bin, edges[b + 1] * bin, mean, expected[b], nominal[b], 100 * (mean - expected[b]) / expected[b],
+        100 * bound / expected[b]);
   }
 }
 
@@ -465,13 +467,14 @@ TEST(IrregularityField, SplineConvergesAtFourthOrderInValueAndThirdInSlope) {
   for (const double grid : {0.0, 0.002}) {
     const CosineErrors e1 = CosineRecordErrors(0.25, grid), e2 = CosineRecordErrors(0.05, grid),
                        e3 = CosineRecordErrors(0.01, grid);
-    std::printf("cosine λ = 1 m, A = 1 mm, %s:\n  interior: h = 0.25 m value %.3e m slope %.3e, h = 0.05 m %.3e m "
-                "%.3e: orders %.2f, %.2f\n  whole record: h = 0.05 m value %.3e m slope %.3e, h = 0.01 m %.3e m "
-                "%.3e: orders %.2f, %.2f (h = 0.25 m: %.3e m, %.3e)\n",
-                grid > 0.0 ? "resampled on a 0.002 m grid" : "on its own grid", e1.inner_value, e1.inner_slope,
-                e2.inner_value, e2.inner_slope, order(e1.inner_value, e2.inner_value),
-                order(e1.inner_slope, e2.inner_slope), e2.all_value, e2.all_slope, e3.all_value, e3.all_slope,
-                order(e2.all_value, e3.all_value), order(e2.all_slope, e3.all_slope), e1.all_value, e1.all_slope);
+    std::printf(
+        "cosine λ = 1 m, A = 1 mm, %s:\n  interior: h = 0.25 m value %.3e m slope %.3e, h = 0.05 m %.3e m "
+        "%.3e: orders %.2f, %.2f\n  whole record: h = 0.05 m value %.3e m slope %.3e, h = 0.01 m %.3e m "
+        "%.3e: orders %.2f, %.2f (h = 0.25 m: %.3e m, %.3e)\n",
+        grid > 0.0 ? "resampled on a 0.002 m grid" : "on its own grid", e1.inner_value, e1.inner_slope, e2.inner_value,
+        e2.inner_slope, order(e1.inner_value, e2.inner_value), order(e1.inner_slope, e2.inner_slope), e2.all_value,
+        e2.all_slope, e3.all_value, e3.all_slope, order(e2.all_value, e3.all_value), order(e2.all_slope, e3.all_slope),
+        e1.all_value, e1.all_slope);
     EXPECT_GT(order(e1.inner_value, e2.inner_value), 3.7);
     EXPECT_GT(order(e1.inner_slope, e2.inner_slope), 2.7);
     EXPECT_GT(order(e2.all_value, e3.all_value), 3.7);
@@ -554,10 +557,11 @@ void CheckRealisedD1(const SyntheticIrregularitySpec& spec, C component, double 
   const double length = n * spec.sample_spacing;
   const double rel_sd = 0.5 * std::sqrt(2 * kPi * s2 / length) / s1;
   const double rel = (measured - target) / target;
-  std::printf("%s %s σ_D1: realised %.4f mm, spectral %.4f mm (√∫S %.4f mm), difference %+.2f %%, "
-              "tolerance 3σ = %.2f %%\n",
-              SpectrumName(spec.spectrum), ComponentName(component), 1e3 * measured, 1e3 * target, 1e3 * std::sqrt(s1),
-              100 * rel, 300 * rel_sd);
+  std::printf(
+      "%s %s σ_D1: realised %.4f mm, spectral %.4f mm (√∫S %.4f mm), difference %+.2f %%, "
+      "tolerance 3σ = %.2f %%\n",
+      SpectrumName(spec.spectrum), ComponentName(component), 1e3 * measured, 1e3 * target, 1e3 * std::sqrt(s1),
+      100 * rel, 300 * rel_sd);
   if (expect_pass) {
     EXPECT_LT(std::abs(rel), 3 * rel_sd);
   } else {

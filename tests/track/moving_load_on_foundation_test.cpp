@@ -108,8 +108,8 @@ void AddLoad(const fem::Mesh& mesh, double x, double Q, VecX* f) {
   const auto& b = mesh.beams[static_cast<size_t>(e)];
   const double xi = x / kH - e;
   const Vec12 fe = fem::CalcBeamPointLoad(mesh.node_p_W[static_cast<size_t>(b.n1.value)],
-                                          mesh.node_p_W[static_cast<size_t>(b.n2.value)], b.z_ref_W, xi,
-                                          Vec3(0, 0, -Q), Vec3::Zero());
+                                          mesh.node_p_W[static_cast<size_t>(b.n2.value)], b.z_ref_W, xi, Vec3(0, 0, -Q),
+                                          Vec3::Zero());
   const auto d = fem::ElementDofs(b.n1, b.n2);
   for (int k = 0; k < 12; ++k) (*f)[d[static_cast<size_t>(k)]] += fe[k];
 }
@@ -150,7 +150,8 @@ double RunMovingLoad(double v, double travel, std::vector<double>* profile = nul
   if (profile != nullptr) {
     profile->clear();
     const double x_load = s0 + v * I.state().t;
-    for (double xi = -10.0; xi <= 10.0 + 1e-9; xi += 1.0) profile->push_back(SampleUz(beam.mesh, x_load + xi, I.state().u));
+    for (double xi = -10.0; xi <= 10.0 + 1e-9; xi += 1.0)
+      profile->push_back(SampleUz(beam.mesh, x_load + xi, I.state().u));
   }
   return sum / static_cast<double>(n_avg);
 }
@@ -159,7 +160,8 @@ TEST(MovingLoadWinkler, AnalyticalSteadyStateReducesToHetenyiAtRest) {
   const double beta = std::pow(kFoundation / (4 * kEI), 0.25);
   EXPECT_NEAR(SteadyStateDeflection(1e-6, 0.0), -kQ * beta / (2 * kFoundation), 1e-10 * kQ * beta / kFoundation);
   const double x = 1.7;
-  const double hetenyi = -kQ * beta / (2 * kFoundation) * std::exp(-beta * x) * (std::cos(beta * x) + std::sin(beta * x));
+  const double hetenyi =
+      -kQ * beta / (2 * kFoundation) * std::exp(-beta * x) * (std::cos(beta * x) + std::sin(beta * x));
   EXPECT_NEAR(SteadyStateDeflection(1e-6, x), hetenyi, 1e-10 * kQ * beta / kFoundation);
 }
 
@@ -177,9 +179,10 @@ TEST(MovingLoadWinkler, DeflectionUnderTheLoadMatchesSteadyStateUpToNearCritical
     const double travel = alpha < 0.75 ? 130.0 : 270.0;
     const double fe = RunMovingLoad(v, travel);
     const double exact = SteadyStateDeflection(v, 0.0);
-    std::printf("  v/v_cr = %.2f (v = %.0f m/s): w(0) FE %.4f mm, analytical %.4f mm, DAF %.3f (analytical %.3f), "
-                "error %.2f %%\n",
-                alpha, v, -fe * 1e3, -exact * 1e3, fe / w_static, exact / w_static, 100 * (fe / exact - 1));
+    std::printf(
+        "  v/v_cr = %.2f (v = %.0f m/s): w(0) FE %.4f mm, analytical %.4f mm, DAF %.3f (analytical %.3f), "
+        "error %.2f %%\n",
+        alpha, v, -fe * 1e3, -exact * 1e3, fe / w_static, exact / w_static, 100 * (fe / exact - 1));
     EXPECT_NEAR(fe / exact, 1.0, kRelTol * TolScale()) << "v/v_cr = " << alpha;
   }
 }

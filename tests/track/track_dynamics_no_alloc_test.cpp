@@ -35,7 +35,10 @@ void RunAndCount(const DynamicAnalysisSpec& dyn, long* allocations, long* steps)
   td.Step(contact);  // first step outside the guard
   // The guard must see allocations at all (else the test would be vacuous).
   const long probe = g_allocations.load();
-  { VecX v(1000); v.setZero(); }
+  {
+    VecX v(1000);
+    v.setZero();
+  }
   ASSERT_GT(g_allocations.load(), probe);
   const long before = g_allocations.load();
   for (int i = 0; i < 50; ++i) td.Step(contact);

@@ -58,7 +58,8 @@ Eigen::Matrix3d AmplificationMatrix(double m, double d, double k, double h, cons
     const double ut = u0 + h * v0 + h * h * (0.5 - c.beta) * a0;
     const double vt = v0 + h * (1 - c.gamma) * a0;
     const double a1 = -(c.alpha_m * m * a0 + d * ((1 - c.alpha_f) * vt + c.alpha_f * v0) +
-                        k * ((1 - c.alpha_f) * ut + c.alpha_f * u0)) / den;
+                        k * ((1 - c.alpha_f) * ut + c.alpha_f * u0)) /
+                      den;
     A(0, j) = ut + c.beta * h * h * a1;
     A(1, j) = vt + c.gamma * h * a1;
     A(2, j) = a1;

@@ -90,9 +90,10 @@ TEST(TrackOnCantedCurve, SleepersLieNormalToTheTrackRolledByTheCant) {
   for (const auto& sp : mesh.springs) {
     max_frame = std::max(max_frame, std::abs(sp.R_WS.col(2).z() - std::cos(phi)));
   }
-  std::printf("[ curved track ] R = 300 m, cant 150 mm: max |sleeper·t| %.2e, max |sleeper - n| %.2e, max |A - 2.25| "
-              "%.2e m, max |z_ref·z - cos φ| %.2e, max |spring b·z - cos φ| %.2e\n",
-              max_normal, max_roll, max_length, max_zref, max_frame);
+  std::printf(
+      "[ curved track ] R = 300 m, cant 150 mm: max |sleeper·t| %.2e, max |sleeper - n| %.2e, max |A - 2.25| "
+      "%.2e m, max |z_ref·z - cos φ| %.2e, max |spring b·z - cos φ| %.2e\n",
+      max_normal, max_roll, max_length, max_zref, max_frame);
   // Rail tables every 2 m interpolated by RailCurve: the frames rotate about the vertical
   // between samples, exact on a circle (round-off, 1e-14); the positions' cubic Hermite error
   // (h⁴κ³/384 ≈ 2e-9 m) is radial and the same on both rails at one s, so the seats' line stays
@@ -161,8 +162,8 @@ TEST(TrackTypesInSequence, EachSegmentHasItsDataAndDeflectsLikeItsWinklerBeam) {
   s2.rail_nodes_between_sleepers = 3;
   s2.pad.stiffness << 200e6, 200e6, 200e6, 1e3, 0.0, 0.0;
   spec.sleeper_types["Sleeper2"] = s2;
-  for (auto* part : {&spec.sleeper_geometries["A"].start, &spec.sleeper_geometries["A"].middle,
-                     &spec.sleeper_geometries["A"].end})
+  for (auto* part :
+       {&spec.sleeper_geometries["A"].start, &spec.sleeper_geometries["A"].middle, &spec.sleeper_geometries["A"].end})
     part->E *= 1e3;
   FoundationTypeSpec& f1 = spec.foundation_types["Foundation1"];
   f1.support.stiffness << 4783539.0, 4783539.0, 4783539.0, 1e3, 1e3, 1e3;
@@ -192,7 +193,8 @@ TEST(TrackTypesInSequence, EachSegmentHasItsDataAndDeflectsLikeItsWinklerBeam) {
     const double mid = 0.5 * (s[k] + s[k + 1]);
     const bool first = mid < 30.0;
     EXPECT_NEAR(s[k + 1] - s[k], first ? 0.1 : 0.5 / 8.0, 1e-9) << "at s = " << mid;
-    const auto& sec = model.mesh().beam_sections[static_cast<size_t>(model.mesh().beams[static_cast<size_t>(beams[k])].section)];
+    const auto& sec =
+        model.mesh().beam_sections[static_cast<size_t>(model.mesh().beams[static_cast<size_t>(beams[k])].section)];
     EXPECT_EQ(sec.Iy, first ? 0.03055e-3 : 2.346e-5) << "at s = " << mid;
   }
   size_t n1 = 0, n2 = 0;
@@ -266,9 +268,11 @@ TEST(TrackWithIrregularities, RailNodesMoveByTheFieldAndPadsKeepZeroLength) {
   for (const SleeperInfo& sl : model.sleepers()) {
     // Centroid height 0: the pads have zero length when the seat sits at the rail node.
     max_pad = std::max(max_pad, (model.mesh().node_p_W[static_cast<size_t>(sl.seat_right.value)] -
-                                 model.mesh().node_p_W[static_cast<size_t>(sl.rail_right.value)]).norm());
+                                 model.mesh().node_p_W[static_cast<size_t>(sl.rail_right.value)])
+                                    .norm());
     max_pad = std::max(max_pad, (model.mesh().node_p_W[static_cast<size_t>(sl.seat_left.value)] -
-                                 model.mesh().node_p_W[static_cast<size_t>(sl.rail_left.value)]).norm());
+                                 model.mesh().node_p_W[static_cast<size_t>(sl.rail_left.value)])
+                                    .norm());
     // The sleeper stays straight: every node on the line through its two ends.
     const Vec3 a = model.mesh().node_p_W[static_cast<size_t>(sl.nodes.front().value)];
     const Vec3 b = model.mesh().node_p_W[static_cast<size_t>(sl.nodes.back().value)];
@@ -277,10 +281,11 @@ TEST(TrackWithIrregularities, RailNodesMoveByTheFieldAndPadsKeepZeroLength) {
       max_bend = std::max(max_bend, (p - a).cross((b - a).normalized()).norm());
     }
   }
-  std::printf("[ irregularities ] FRA 5, 4 components: max rail offset %.3f mm; max |node offset - field| %.2e m; "
-              "max pad length %.2e m; max sleeper straightness error %.2e m\n",
-              max_offset * 1e3, max_err, max_pad, max_bend);
-  EXPECT_GT(max_offset, 1e-4);                 // the field is not zero (mm-size for FRA 5)
+  std::printf(
+      "[ irregularities ] FRA 5, 4 components: max rail offset %.3f mm; max |node offset - field| %.2e m; "
+      "max pad length %.2e m; max sleeper straightness error %.2e m\n",
+      max_offset * 1e3, max_err, max_pad, max_bend);
+  EXPECT_GT(max_offset, 1e-4);             // the field is not zero (mm-size for FRA 5)
   EXPECT_LE(max_err, 1e-14 * TolScale());  // the same vectors, added once: round-off of |p| ≈ 300 m
   EXPECT_LE(max_pad, 1e-12 * TolScale());
   EXPECT_LE(max_bend, 1e-12 * TolScale());

@@ -79,7 +79,7 @@ TEST(TrackStatic, FoundationReactionsBalanceTheLoadsAndTheWeight) {
   }
   double applied_z = 0.0;
   for (int n = 0; n < model.mesh().num_nodes(); ++n) applied_z += sol.f[6 * n + 2];
-  EXPECT_LT(applied_z, -225e3);  // loads plus weight
+  EXPECT_LT(applied_z, -225e3);       // loads plus weight
   constexpr double kRoundOff = 1e-9;  // relative; the solve's residual is ~1e-14
   EXPECT_NEAR(reaction_z, -applied_z, kRoundOff * std::abs(applied_z));
   EXPECT_LT(sol.residual_norm, 1e-10);
@@ -150,7 +150,9 @@ TEST(TrackPreprocessorErrors, RailsOutsideTheSleeperAreReportedWithTheGeometryLi
   EXPECT_FALSE(TrackModel::Build(spec, &diagnostics).has_value());
   ASSERT_EQ(diagnostics.error_count(), 1);
   const std::string msg = diagnostics.Format();
-  EXPECT_NE(msg.find("track.yaml:42:3: error: sleeper_geometries.A: the rails do not sit on the sleeper"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("track.yaml:42:3: error: sleeper_geometries.A: the rails do not sit on the sleeper"),
+            std::string::npos)
+      << msg;
   EXPECT_NE(msg.find("B + d + C = 2.2500 m"), std::string::npos) << msg;
 }
 
@@ -161,8 +163,10 @@ TEST(TrackPreprocessorErrors, AFloatingRailIsReportedAtThePad) {
   Diagnostics diagnostics;
   EXPECT_FALSE(TrackModel::Build(spec, &diagnostics).has_value());
   const std::string msg = diagnostics.Format();
-  EXPECT_NE(msg.find("track.yaml:17:5: error: sleeper_types.Sleeper1.pad.stiffness: the rails are not held in y (lateral)"),
-            std::string::npos) << msg;
+  EXPECT_NE(
+      msg.find("track.yaml:17:5: error: sleeper_types.Sleeper1.pad.stiffness: the rails are not held in y (lateral)"),
+      std::string::npos)
+      << msg;
 }
 
 TEST(TrackPreprocessorErrors, AFloatingSleeperIsReportedAtTheFoundation) {
@@ -172,8 +176,10 @@ TEST(TrackPreprocessorErrors, AFloatingSleeperIsReportedAtTheFoundation) {
   Diagnostics diagnostics;
   EXPECT_FALSE(TrackModel::Build(spec, &diagnostics).has_value());
   const std::string msg = diagnostics.Format();
-  EXPECT_NE(msg.find("track.yaml:30:5: error: foundation_types.Foundation1.stiffness: the sleepers are not supported in x"),
-            std::string::npos) << msg;
+  EXPECT_NE(
+      msg.find("track.yaml:30:5: error: foundation_types.Foundation1.stiffness: the sleepers are not supported in x"),
+      std::string::npos)
+      << msg;
 }
 
 TEST(TrackPreprocessorErrors, UndefinedDataTypesAreEachReported) {
@@ -184,8 +190,9 @@ TEST(TrackPreprocessorErrors, UndefinedDataTypesAreEachReported) {
   Diagnostics diagnostics;
   EXPECT_FALSE(TrackModel::Build(spec, &diagnostics).has_value());
   EXPECT_EQ(diagnostics.error_count(), 2);
-  EXPECT_NE(diagnostics.Format().find("track.yaml:9:5: error: track_types[0].rail: rail data type 'UIC54' is not defined"),
-            std::string::npos);
+  EXPECT_NE(
+      diagnostics.Format().find("track.yaml:9:5: error: track_types[0].rail: rail data type 'UIC54' is not defined"),
+      std::string::npos);
 }
 
 }  // namespace

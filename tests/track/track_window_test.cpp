@@ -51,8 +51,8 @@ TEST(TravellingWindow, MatchesTheFullTrackUnderTheLoadsWithin0p1Percent) {
     }
   }
   EXPECT_GE(win.shifts(), 7);
-  std::printf("  window 60 m vs full 200 m: max |Δw| under the loads %.3e m of %.3e m (%.4f %%), %d shifts\n",
-              max_err, max_w, 100 * max_err / max_w, win.shifts());
+  std::printf("  window 60 m vs full 200 m: max |Δw| under the loads %.3e m of %.3e m (%.4f %%), %d shifts\n", max_err,
+              max_w, 100 * max_err / max_w, win.shifts());
   constexpr double kRelTol = 1e-3;  // the acceptance criterion
   EXPECT_LT(max_err, kRelTol * max_w * TolScale());
 }
@@ -92,8 +92,10 @@ TEST(TravellingWindow, RailsStaySmoothAtTheFrontWhereTheDeflectionBowlReachesIt)
     max_err = std::max(max_err, std::abs(v_win - v_full));
   }
   EXPECT_GE(win.shifts(), 7);
-  std::printf("  window 30 m vs full 200 m, 3 m behind the window's front: max |Δẇ| %.3e m/s of %.3e m/s under "
-              "the loads, %d shifts\n", max_err, max_v, win.shifts());
+  std::printf(
+      "  window 30 m vs full 200 m, 3 m behind the window's front: max |Δẇ| %.3e m/s of %.3e m/s under "
+      "the loads, %d shifts\n",
+      max_err, max_v, win.shifts());
   EXPECT_LT(max_err, 0.5 * max_v * TolScale());
 }
 

@@ -83,8 +83,8 @@ CoupledModel BogieOnCones(double V, double R, double duration) {
       "  - {{name: ballast_on_frame, type: fixed, body_i: bogie.frame, body_j: ballast, at: [0, 0, 0.6]}}\n",
       kBallast);
   Diagnostics d;
-  io::MbsSpec mbs =
-      io::ParseMbsModel(text, "bogie-with-ballast.yaml", std::string(FERRO_EXAMPLES_DIR) + "/manchester-vehicle1", {}, &d);
+  io::MbsSpec mbs = io::ParseMbsModel(text, "bogie-with-ballast.yaml",
+                                      std::string(FERRO_EXAMPLES_DIR) + "/manchester-vehicle1", {}, &d);
   EXPECT_FALSE(d.has_errors()) << d.Format();
   m.vehicle = mbs.model;
   m.vehicle_initial = mbs.initial;
@@ -107,15 +107,14 @@ struct LinearCurving {
 };
 
 struct BogieData {
-  double f11, f22;     // Kalker coefficients per wheel, N
-  double k_y, k_psi;   // primary per wheelset, N/m and N m/rad
+  double f11, f22;    // Kalker coefficients per wheel, N
+  double k_y, k_psi;  // primary per wheelset, N/m and N m/rad
   double lambda, r0, b, a;
-  double m_w, m_f;     // wheelset group and frame group masses, kg
+  double m_w, m_f;  // wheelset group and frame group masses, kg
 };
 
 LinearCurving SolveLinearCurving(const BogieData& q, double V, double R) {
-  const double f11 = q.f11, f22 = q.f22, k_y = q.k_y, k_psi = q.k_psi, lambda = q.lambda, r0 = q.r0, b = q.b,
-               a = q.a;
+  const double f11 = q.f11, f22 = q.f22, k_y = q.k_y, k_psi = q.k_psi, lambda = q.lambda, r0 = q.r0, b = q.b, a = q.a;
   const double centrifugal = V * V / R;
   // Unknowns [y1, ψ1, y2, ψ2, y_b, ψ_b]; x1 = +a, x2 = −a.
   Eigen::Matrix<double, 6, 6> A = Eigen::Matrix<double, 6, 6>::Zero();
@@ -181,8 +180,11 @@ TEST(BogieCurving, SteadyCurvingOnALargeRadiusFollowsTheLinearSolution) {
   const contact::KalkerCoefficients c = contact::CalcKalkerCoefficients(pa / pb, steel.poisson_ratio);
   const double Gab = steel.shear_modulus() * pa * pb;
   const double f11 = Gab * c.c11, f22 = Gab * c.c22;
-  const auto mass = [&](const char* body) { return m.vehicle.bodies[static_cast<size_t>(m.vehicle.BodyByName(body))].mass; };
-  const double m_w = mass("bogie.wheelset_front") + mass("bogie.axlebox_front_left") + mass("bogie.axlebox_front_right");
+  const auto mass = [&](const char* body) {
+    return m.vehicle.bodies[static_cast<size_t>(m.vehicle.BodyByName(body))].mass;
+  };
+  const double m_w =
+      mass("bogie.wheelset_front") + mass("bogie.axlebox_front_left") + mass("bogie.axlebox_front_right");
   const double m_f = mass("bogie.frame") + mass("ballast");
   const LinearCurving lin = SolveLinearCurving({f11, f22, k_y, k_psi, lambda, r0, b, a, m_w, m_f}, V, R);
 
@@ -192,9 +194,10 @@ TEST(BogieCurving, SteadyCurvingOnALargeRadiusFollowsTheLinearSolution) {
   const double y1 = -MeanAfter(rec.t, rec.y1, t0), y2 = -MeanAfter(rec.t, rec.y2, t0);
   const double psi1 = -MeanAfter(rec.t, rec.psi1, t0), psi2 = -MeanAfter(rec.t, rec.psi2, t0);
   const double pure_rolling = r0 * b / (lambda * R);
-  std::printf("  λ = %.5f, Q0 = %.0f N, patch a = %.2f mm, b = %.3f mm, f11 = %.3g N, f22 = %.3g N; k_y = %.3g N/m, "
-              "k_ψ = %.3g N m/rad\n",
-              lambda, Q0, 1e3 * pa, 1e3 * pb, f11, f22, k_y, k_psi);
+  std::printf(
+      "  λ = %.5f, Q0 = %.0f N, patch a = %.2f mm, b = %.3f mm, f11 = %.3g N, f22 = %.3g N; k_y = %.3g N/m, "
+      "k_ψ = %.3g N m/rad\n",
+      lambda, Q0, 1e3 * pa, 1e3 * pb, f11, f22, k_y, k_psi);
   std::printf("  pure-rolling offset r0 b/(λR) = %.3f mm\n", 1e3 * pure_rolling);
   std::printf("  front: y %.4f mm (linear %.4f), ψ %.4f mrad (linear %.4f)\n", 1e3 * y1, 1e3 * lin.y1, 1e3 * psi1,
               1e3 * lin.psi1);

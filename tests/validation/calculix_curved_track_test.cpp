@@ -79,7 +79,8 @@ track::TrackSpec CurvedSpec(double load_s, track::CantRotation rotation = track:
   EXPECT_TRUE(track::MakeAlignmentTrackGeometry(spec.geometry.alignment, &spec.geometry, &d)) << d.Format();
   spec.geometry.from_alignment = true;
   // Wheel loads with a lateral part (flange-like, outwards on the high rail) in the track frame.
-  for (auto& load : spec.static_loads) load.force_T = Vec3(0.0, load.rail == track::RailSide::kRight ? -30e3 : 20e3, -112.5e3);
+  for (auto& load : spec.static_loads)
+    load.force_T = Vec3(0.0, load.rail == track::RailSide::kRight ? -30e3 : 20e3, -112.5e3);
   return spec;
 }
 
@@ -119,10 +120,11 @@ Agreement SolveBothAndCompare(const track::TrackSpec& spec, const std::string& n
   }
   a.max_rel_translation = dt / a.max_translation;
   a.max_rel_rotation = dr / max_rot;
-  std::cout << fmt::format("[ ccx curved ] {:<22} nodes {:>5}  max|u| {:.6e} m  max rel err: transl {:.2e}, rot {:.2e};  "
-                           "ccx {:.2f} s + {:.2f} s\n",
-                           name, n, a.max_translation, a.max_rel_translation, a.max_rel_rotation,
-                           report.seconds_first_pass, report.seconds_second_pass);
+  std::cout << fmt::format(
+      "[ ccx curved ] {:<22} nodes {:>5}  max|u| {:.6e} m  max rel err: transl {:.2e}, rot {:.2e};  "
+      "ccx {:.2f} s + {:.2f} s\n",
+      name, n, a.max_translation, a.max_rel_translation, a.max_rel_rotation, report.seconds_first_pass,
+      report.seconds_second_pass);
   ::testing::Test::RecordProperty("max_rel_translation", fmt::format("{:.3e}", a.max_rel_translation));
   return a;
 }

@@ -45,9 +45,9 @@ double TolScale() {
 constexpr double kRefinedTol = 1e-10;
 constexpr double kPrintTol = 1e-6;
 
-#define SKIP_WITHOUT_CCX()                                                               \
-  do {                                                                                   \
-    FERRO_REQUIRE_CALCULIX();       \
+#define SKIP_WITHOUT_CCX()    \
+  do {                        \
+    FERRO_REQUIRE_CALCULIX(); \
   } while (0)
 
 fs::path WorkDir(const std::string& name) {
@@ -207,8 +207,8 @@ TEST_P(CantileverTest, SkewCantileverOnElasticRootMatchesEulerBernoulliInAllSixM
       if (exact.segment<3>(3 * part).cwiseAbs().maxCoeff() == 0.0) continue;
       const double err = (got - exact).segment<3>(3 * part).cwiseAbs().maxCoeff() / scale;
       const double err1 = (first - exact).segment<3>(3 * part).cwiseAbs().maxCoeff() / scale;
-      EXPECT_LE(err, kRefinedTol * TolScale()) << (part == 0 ? "translation" : "rotation") << " exact "
-                                               << exact.transpose() << "\n got " << got.transpose();
+      EXPECT_LE(err, kRefinedTol * TolScale())
+          << (part == 0 ? "translation" : "rotation") << " exact " << exact.transpose() << "\n got " << got.transpose();
       EXPECT_LE(err1, kPrintTol * TolScale()) << "first pass";
       if (part == 0) RecordProperty(fmt::format("rel_err_{}", names[mode]), fmt::format("{:.2e}", err));
     }
@@ -216,7 +216,9 @@ TEST_P(CantileverTest, SkewCantileverOnElasticRootMatchesEulerBernoulliInAllSixM
 }
 
 INSTANTIATE_TEST_SUITE_P(RailAndSleeperSections, CantileverTest, ::testing::Values(0, 1),
-                         [](const ::testing::TestParamInfo<int>& p) { return p.param == 0 ? "Rail" : "SleeperWithTorsionSpring"; });
+                         [](const ::testing::TestParamInfo<int>& p) {
+                           return p.param == 0 ? "Rail" : "SleeperWithTorsionSpring";
+                         });
 
 TEST(CalculixElements, GravityOnSkewCantileverMatchesUniformLoadClosedFormAtEveryNode) {
   SKIP_WITHOUT_CCX();
@@ -318,8 +320,8 @@ TEST(CalculixElements, NodeToNodeSpringWithRigidOffsetsMatchesSeriesChainClosedF
       const double a = x_tip - L1;  // distance from the end of beam 1 to the tip
       const double d = P * (1 / kt_root + x_tip * x_tip / kr_root + (std::pow(x_tip, 3) - std::pow(a, 3)) / (3 * EI) +
                             1 / kt_joint + std::pow(x_tip - x_s, 2) / kr_joint + std::pow(L2, 3) / (3 * EI));
-      const double t = P * (x_tip / kr_root + (x_tip * x_tip - a * a) / (2 * EI) + (x_tip - x_s) / kr_joint +
-                            L2 * L2 / (2 * EI));
+      const double t =
+          P * (x_tip / kr_root + (x_tip * x_tip - a * a) / (2 * EI) + (x_tip - x_s) / kr_joint + L2 * L2 / (2 * EI));
       exact[mode] = d;
       exact[y ? 5 : 4] = y ? t : -t;
     }

@@ -52,9 +52,9 @@ struct Agreement {
   double max_rel_translation{0.0};  // any translation, relative to max |uz|
   double max_rel_rotation{0.0};     // relative to max |θ|
   double max_uz{0.0};
-  double first_pass_rel_uz{0.0};    // the 7-digit .dat alone
-  double seconds_first{0.0};        // ccx wall time of the plain pass, s
-  double seconds_second{0.0};       // ccx wall time of the refinement pass, s
+  double first_pass_rel_uz{0.0};  // the 7-digit .dat alone
+  double seconds_first{0.0};      // ccx wall time of the plain pass, s
+  double seconds_second{0.0};     // ccx wall time of the refinement pass, s
   int n_nodes{0};
 };
 
@@ -91,8 +91,7 @@ Agreement SolveBothAndCompare(const track::TrackSpec& spec, const std::string& n
   // closed form, not Ferro's gravity_load()).
   const bool gravity = spec.static_analysis.include_gravity;
   const VecX f_points = gravity ? VecX(sol.f - model->gravity_load()) : sol.f;
-  const std::optional<Vec3> g =
-      gravity ? std::optional<Vec3>(Vec3(0.0, 0.0, -spec.constants.gravity)) : std::nullopt;
+  const std::optional<Vec3> g = gravity ? std::optional<Vec3>(Vec3(0.0, 0.0, -spec.constants.gravity)) : std::nullopt;
   const fs::path dir = fs::path(FERRO_BINARY_DIR) / "calculix" / "track" / name;
   fs::create_directories(dir);
   const std::string deck = (dir / (name + ".inp")).string();
@@ -118,10 +117,11 @@ Agreement SolveBothAndCompare(const track::TrackSpec& spec, const std::string& n
   for (size_t k = 0; k < s_left.size(); ++k) {
     if (std::abs(s_left[k] - s_load) > 1e-9) continue;
     const int node = model->rail_nodes(track::RailSide::kLeft)[k].value;
-    std::cout << fmt::format("[ ccx agreement ] {:<24} left rail at s = {} m: Ferro (ux, uy, uz) = ({:.6e}, {:.6e}, "
-                             "{:.6e}) m, ccx ({:.6e}, {:.6e}, {:.6e}) m\n",
-                             name, s_load, sol.u[6 * node], sol.u[6 * node + 1], sol.u[6 * node + 2], u[6 * node],
-                             u[6 * node + 1], u[6 * node + 2]);
+    std::cout << fmt::format(
+        "[ ccx agreement ] {:<24} left rail at s = {} m: Ferro (ux, uy, uz) = ({:.6e}, {:.6e}, "
+        "{:.6e}) m, ccx ({:.6e}, {:.6e}, {:.6e}) m\n",
+        name, s_load, sol.u[6 * node], sol.u[6 * node + 1], sol.u[6 * node + 2], u[6 * node], u[6 * node + 1],
+        u[6 * node + 2]);
   }
   ::testing::Test::RecordProperty("max_rel_uz", fmt::format("{:.3e}", a.max_rel_uz));
   ::testing::Test::RecordProperty("max_abs_translation_m", fmt::format("{:.3e}", a.max_abs_translation));

@@ -87,9 +87,9 @@ TEST(CalculixTrackDynamics, U1DirectIntegrationStops) {
 /* The working route.                                                                          */
 
 using ferro::SparseMat;
-using ferro::VecX;
 using ferro::Vec3;
 using ferro::Vec6;
+using ferro::VecX;
 
 /* The 30 m paper validation track, undamped, lumped mass. */
 ferro::track::TrackModel PaperTrack(double length, bool lumped = true) {
@@ -158,7 +158,13 @@ TEST(CalculixTrackDynamics, TorsionalOscillatorFrequencyIsSqrtKOverJ) {
   mesh.node_p_W = {Vec3(0, 0, 0), Vec3(1, 0, 0)};
   mesh.node_role = {ferro::fem::NodeRole::kOther, ferro::fem::NodeRole::kOther};
   ferro::fem::BeamSection s;
-  s.E = 2e11; s.G = 8e10; s.A = 7.686e-3; s.Iy = 3.055e-5; s.Iz = 5.13e-6; s.J = 2.0e-6; s.density = 7806;
+  s.E = 2e11;
+  s.G = 8e10;
+  s.A = 7.686e-3;
+  s.Iy = 3.055e-5;
+  s.Iz = 5.13e-6;
+  s.J = 2.0e-6;
+  s.density = 7806;
   mesh.beam_sections = {s};
   mesh.beams = {{ferro::fem::NodeIndex{0}, ferro::fem::NodeIndex{1}, 0, Vec3::UnitZ(), 0}};
   for (int n = 0; n < 2; ++n) {
@@ -200,8 +206,9 @@ TEST(CalculixTrackDynamics, TorsionalOscillatorFrequencyIsSqrtKOverJ) {
     peak = std::max(peak, std::abs(u));
     max_err = std::max(max_err, std::abs(phi - u));
   }
-  std::printf("torsional oscillator: omega = %.6g rad/s, peak phi = %.6e rad, max |ccx - recurrence| = %.2e (rel %.2e)\n",
-              omega, peak, max_err, max_err / peak);
+  std::printf(
+      "torsional oscillator: omega = %.6g rad/s, peak phi = %.6e rad, max |ccx - recurrence| = %.2e (rel %.2e)\n",
+      omega, peak, max_err, max_err / peak);
   EXPECT_LT(max_err, 2e-6 * peak * ferro::test::TolScale());
 }
 
