@@ -491,33 +491,26 @@ void IrregularityField::Interpolate(int c, double s, double* v, double* dv) cons
   SplinePiece(u - static_cast<double>(i), ds_, x[i], x[i + 1], m[i], m[i + 1], v, dv);
 }
 
-IrregularityValues IrregularityField::Evaluate(double s) const {
+IrregularityValues IrregularityField::EvaluateOrder(double s, int order) const {
   IrregularityValues out;
   if (empty_ || s < s_begin_ || s > s_end_) return out;
   double w = 0.0, dw = 0.0;
   Taper(s, &w, &dw);
-  double v[4], dv[4];
-  for (int c = 0; c < 4; ++c) Interpolate(c, s, &v[c], &dv[c]);
-  out.vertical_profile = w * v[0];
-  out.alignment = w * v[1];
-  out.cross_level = w * v[2];
-  out.gauge = w * v[3];
+  double v[4], dv[4], r[4];
+  for (int c = 0; c < 4; ++c) {
+    Interpolate(c, s, &v[c], &dv[c]);
+    r[c] = order == 0 ? w * v[c] : dw * v[c] + w * dv[c];  // the tapered value, or its slope
+  }
+  out.vertical_profile = r[0];
+  out.alignment = r[1];
+  out.cross_level = r[2];
+  out.gauge = r[3];
   return out;
 }
 
-IrregularityValues IrregularityField::EvaluateSlope(double s) const {
-  IrregularityValues out;
-  if (empty_ || s < s_begin_ || s > s_end_) return out;
-  double w = 0.0, dw = 0.0;
-  Taper(s, &w, &dw);
-  double v[4], dv[4];
-  for (int c = 0; c < 4; ++c) Interpolate(c, s, &v[c], &dv[c]);
-  out.vertical_profile = dw * v[0] + w * dv[0];
-  out.alignment = dw * v[1] + w * dv[1];
-  out.cross_level = dw * v[2] + w * dv[2];
-  out.gauge = dw * v[3] + w * dv[3];
-  return out;
-}
+IrregularityValues IrregularityField::Evaluate(double s) const { return EvaluateOrder(s, 0); }
+
+IrregularityValues IrregularityField::EvaluateSlope(double s) const { return EvaluateOrder(s, 1); }
 
 namespace {
 /* Left rail (side 1): (y_a + g/2, z_v + c/2); right rail (side 0): (y_a − g/2, z_v − c/2). */

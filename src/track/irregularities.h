@@ -65,6 +65,8 @@ class IrregularityField {
  private:
   /* Taper weight at s and its derivative. */
   void Taper(double s, double* w, double* dw) const;
+  /* The four components at s (order 0) or their slopes d/ds (order 1), tapered. */
+  IrregularityValues EvaluateOrder(double s, int order) const;
   /* Spline interpolation of component c: value and d/ds, without the taper. */
   void Interpolate(int c, double s, double* v, double* dv) const;
 

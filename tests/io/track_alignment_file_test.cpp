@@ -116,6 +116,18 @@ struct BadCase {
   const char* expect;  // a substring of one error line (file:line:col: error: key: message)
 };
 
+/* Each case's edit of `with` gives an error containing its expected text. */
+template <size_t N>
+void ExpectEachEditReported(const std::string& with, const BadCase (&cases)[N]) {
+  for (const BadCase& c : cases) {
+    const Parsed bad = Parse(Edit(with, c.from, c.to));
+    bool found = false;
+    for (const std::string& e : Errors(bad.diagnostics)) found = found || e.find(c.expect) != std::string::npos;
+    EXPECT_TRUE(found) << c.what << ": expected an error containing\n  " << c.expect << "\ngot\n"
+                       << bad.diagnostics.Format();
+  }
+}
+
 TEST(TrackAlignmentFile, BadAlignmentsAreReportedWithLineKeyExpectedAndGot) {
   const BadCase cases[] = {
       {"station gap", "{type: arc, length: 6, radius: 500}", "{type: arc, length: 6, radius: 500, station: 6.5}",
@@ -232,13 +244,7 @@ TEST(TrackAlignmentFile, IrregularitiesSectionIsParsedEchoedAndChecked) {
        "  measured: [{component: gauge, file: no_such_file.txt}]\n  synthetic:\n",
        "test.yaml:48:39: error: irregularities.measured[0].file: expected an existing file, got 'no_such_file.txt'"},
   };
-  for (const BadCase& c : cases) {
-    const Parsed bad = Parse(Edit(with, c.from, c.to));
-    bool found = false;
-    for (const std::string& e : Errors(bad.diagnostics)) found = found || e.find(c.expect) != std::string::npos;
-    EXPECT_TRUE(found) << c.what << ": expected an error containing\n  " << c.expect << "\ngot\n"
-                       << bad.diagnostics.Format();
-  }
+  ExpectEachEditReported(with, cases);
 }
 
 // sigma_D1_mm sets the scale so that the spectral σ of the vertical profile in D1 (3–25 m ∩ the
@@ -272,13 +278,7 @@ TEST(TrackAlignmentFile, SigmaD1SetsTheScaleAndExcludesScale) {
        "and wavelength_max > 3 m, got [30, 60] m"},
       {"negative target", "sigma_D1_mm: 1.5", "sigma_D1_mm: -1", "irregularities.synthetic[0].sigma_D1_mm: expected"},
   };
-  for (const BadCase& c : cases) {
-    const Parsed bad = Parse(Edit(with, c.from, c.to));
-    bool found = false;
-    for (const std::string& e : Errors(bad.diagnostics)) found = found || e.find(c.expect) != std::string::npos;
-    EXPECT_TRUE(found) << c.what << ": expected an error containing\n  " << c.expect << "\ngot\n"
-                       << bad.diagnostics.Format();
-  }
+  ExpectEachEditReported(with, cases);
 }
 
 TEST(TrackAlignmentFile, FerroCheckExitsWithCode2OnABadAlignmentAndAcceptsTheExample) {

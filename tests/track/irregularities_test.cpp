@@ -315,10 +315,8 @@ TEST(IrregularityField, RunInFadesTheFieldInAheadOfTheVehicle) {
   EXPECT_EQ(full.WithRunIn(s0, 0.0).Evaluate(s0 + 1e-6).vertical_profile, full.Evaluate(s0 + 1e-6).vertical_profile);
 }
 
-// The slopes the contact uses are the derivatives of the values: central differences inside one
-// cubic piece err by h²/6·|v'''| + ε|v|/h ≈ 1e-13 here (h = ds/10⁴), far below the 1e-6 of the
-// slope scale asked; and the slope is continuous across grid nodes (C¹ Hermite).
-TEST(IrregularityField, SlopesMatchFiniteDifferencesAndAreContinuous) {
+/* FRA class 6 in all four components over 300 m with 20 m tapers (seed 9). */
+IrregularityField AllFourComponentsOver300m() {
   IrregularitySetSpec set;
   set.present = true;
   set.taper_length = 20.0;
@@ -326,8 +324,16 @@ TEST(IrregularityField, SlopesMatchFiniteDifferencesAndAreContinuous) {
   syn.components = {C::kVerticalProfile, C::kAlignment, C::kCrossLevel, C::kGauge};
   set.synthetic.push_back(syn);
   Diagnostics d;
-  const auto f = IrregularityField::Build(set, 0.0, 300.0, &d);
-  ASSERT_FALSE(d.has_errors()) << d.Format();
+  auto f = IrregularityField::Build(set, 0.0, 300.0, &d);
+  EXPECT_FALSE(d.has_errors()) << d.Format();
+  return f;
+}
+
+// The slopes the contact uses are the derivatives of the values: central differences inside one
+// cubic piece err by h²/6·|v'''| + ε|v|/h ≈ 1e-13 here (h = ds/10⁴), far below the 1e-6 of the
+// slope scale asked; and the slope is continuous across grid nodes (C¹ Hermite).
+TEST(IrregularityField, SlopesMatchFiniteDifferencesAndAreContinuous) {
+  const IrregularityField f = AllFourComponentsOver300m();
   const double ds = f.grid_spacing(), h = ds * 1e-4;
   double scale = 0.0, worst = 0.0, jump = 0.0;
   for (double s = 1.0; s < 299.0; s += 0.731) {
@@ -382,15 +388,7 @@ TEST(IrregularityField, IsExactAtTheSamples) {
 // (≈ 10⁻⁴ of the curvature scale here); a C¹ Hermite with finite-difference slopes jumps by the
 // order of the curvature itself there.
 TEST(IrregularityField, CurvatureIsContinuousAcrossGridNodes) {
-  IrregularitySetSpec set;
-  set.present = true;
-  set.taper_length = 20.0;
-  auto syn = Fra6(1.0, 60.0, 9);
-  syn.components = {C::kVerticalProfile, C::kAlignment, C::kCrossLevel, C::kGauge};
-  set.synthetic.push_back(syn);
-  Diagnostics d;
-  const auto f = IrregularityField::Build(set, 0.0, 300.0, &d);
-  ASSERT_FALSE(d.has_errors()) << d.Format();
+  const IrregularityField f = AllFourComponentsOver300m();
   const double ds = f.grid_spacing(), h = 1e-4 * ds;
   double scale = 0.0, jump = 0.0;
   for (double s = 30.0; s < 270.0; s += 3 * ds) {  // grid nodes away from the taper

@@ -22,22 +22,21 @@
 #include <gtest/gtest.h>
 
 #include "../common/calculix_required.h"
+#include "../common/tolerance.h"
 
 #include "../track/paper_validation_spec.h"
+#include "ferro_and_calculix_static.h"
 #include "calculix/calculix_deck.h"
 #include "track/alignment.h"
 #include "track/static_analysis.h"
 #include "track/track_model.h"
 
-namespace ferro::io {
+namespace ferro::calculix {
 namespace {
 
 namespace fs = std::filesystem;
 
-double TolScale() {
-  const char* s = std::getenv("FERRO_TOL_SCALE");
-  return s != nullptr ? std::atof(s) : 1.0;
-}
+using test::TolScale;
 constexpr double kTrackTol = 1e-9;  // relative to the largest |translation| / |rotation|
 
 struct Agreement {
@@ -85,25 +84,12 @@ track::TrackSpec CurvedSpec(double load_s, track::CantRotation rotation = track:
 }
 
 Agreement SolveBothAndCompare(const track::TrackSpec& spec, const std::string& name) {
-  Diagnostics diagnostics;
-  const auto model = track::TrackModel::Build(spec, &diagnostics);
-  EXPECT_TRUE(model.has_value()) << diagnostics.Format();
-  if (!model) return {};
-  const track::StaticSolution sol = track::SolveStatic(*model);
-  EXPECT_LT(sol.residual_norm, kTrackTol);
-  const bool gravity = spec.static_analysis.include_gravity;
-  const VecX f_points = gravity ? VecX(sol.f - model->gravity_load()) : sol.f;
-  const std::optional<Vec3> g = gravity ? std::optional<Vec3>(Vec3(0.0, 0.0, -spec.constants.gravity)) : std::nullopt;
-  const fs::path dir = fs::path(FERRO_BINARY_DIR) / "calculix" / "curved_track" / name;
-  fs::create_directories(dir);
-  const std::string deck = (dir / (name + ".inp")).string();
-  calculix::WriteCalculixDeck(model->mesh(), f_points, g, deck);
-  VecX u;
-  std::string message;
-  calculix::CalculixRunReport report;
-  const bool ok = calculix::RunCalculix(deck, &u, &message, {}, &report);
-  EXPECT_TRUE(ok) << message;
-  if (!ok) return {};
+  const std::optional<testing::StaticPair> both =
+      testing::SolveWithFerroAndCalculix(spec, "curved_track", name, kTrackTol);
+  if (!both) return {};
+  const track::StaticSolution& sol = both->ferro;
+  const VecX& u = both->ccx;
+  const CalculixRunReport& report = both->report;
   Agreement a;
   const int n = static_cast<int>(sol.u.size() / 6);
   a.n_nodes = n;
@@ -206,4 +192,4 @@ INSTANTIATE_TEST_SUITE_P(CantedCurveR300, CalculixCurvedTrackTest, ::testing::Va
                          [](const ::testing::TestParamInfo<Variant>& p) { return p.param.name; });
 
 }  // namespace
-}  // namespace ferro::io
+}  // namespace ferro::calculix

@@ -28,20 +28,18 @@
 #include <gtest/gtest.h>
 
 #include "../common/calculix_required.h"
+#include "../common/tolerance.h"
 
 #include "common/error.h"
 #include "fem/mesh.h"
 #include "calculix/calculix_deck.h"
 
-namespace ferro::io {
+namespace ferro::calculix {
 namespace {
 
 namespace fs = std::filesystem;
 
-double TolScale() {
-  const char* s = std::getenv("FERRO_TOL_SCALE");
-  return s != nullptr ? std::atof(s) : 1.0;
-}
+using test::TolScale;
 constexpr double kRefinedTol = 1e-10;
 constexpr double kPrintTol = 1e-6;
 
@@ -141,11 +139,11 @@ Cantilever MakeCantilever(const fem::BeamSection& section, double L, int n) {
 VecX RunCcx(const fem::Mesh& mesh, const VecX& f, const std::optional<Vec3>& g, const std::string& name,
             VecX* first_pass = nullptr) {
   const fs::path deck = WorkDir(name) / (name + ".inp");
-  calculix::WriteCalculixDeck(mesh, f, g, deck.string());
+  WriteCalculixDeck(mesh, f, g, deck.string());
   VecX u;
   std::string message;
-  calculix::CalculixRunReport report;
-  EXPECT_TRUE(calculix::RunCalculix(deck.string(), &u, &message, {}, &report)) << message;
+  CalculixRunReport report;
+  EXPECT_TRUE(RunCalculix(deck.string(), &u, &message, {}, &report)) << message;
   if (first_pass != nullptr) *first_pass = report.u_first_pass;
   return u;
 }
@@ -344,7 +342,7 @@ TEST(CalculixDeckWriter, DeckAvoidsTheCcxInputTraps) {
   VecX f = VecX::Zero(mesh.num_dofs());
   f[6 * c.tip + 2] = -1.0 / 3.0 * 1e5;
   const fs::path deck = WorkDir("traps") / "traps.inp";
-  calculix::WriteCalculixDeck(mesh, f, Vec3(0, 0, -9.81), deck.string());
+  WriteCalculixDeck(mesh, f, Vec3(0, 0, -9.81), deck.string());
   std::ifstream in(deck);
   std::string line, card;
   int spring_lines = 0;  // data lines since the last card
@@ -386,29 +384,29 @@ TEST(CalculixDeckWriter, DeckAvoidsTheCcxInputTraps) {
 TEST(CalculixDeckWriter, RejectsInputsItCannotRepresent) {
   Cantilever c = MakeCantilever(RailSection(), 1.0, 2);
   const std::string path = (WorkDir("reject") / "reject.inp").string();
-  EXPECT_THROW(calculix::WriteCalculixDeck(c.mesh, VecX::Zero(5), std::nullopt, path), Error);
+  EXPECT_THROW(WriteCalculixDeck(c.mesh, VecX::Zero(5), std::nullopt, path), Error);
   fem::Mesh bad = c.mesh;
   bad.springs[0].R_WS(0, 0) = 2.0;
-  EXPECT_THROW(calculix::WriteCalculixDeck(bad, VecX::Zero(bad.num_dofs()), std::nullopt, path), Error);
+  EXPECT_THROW(WriteCalculixDeck(bad, VecX::Zero(bad.num_dofs()), std::nullopt, path), Error);
   bad = c.mesh;
   bad.beam_sections[0].J = 0.0;
-  EXPECT_THROW(calculix::WriteCalculixDeck(bad, VecX::Zero(bad.num_dofs()), std::nullopt, path), Error);
+  EXPECT_THROW(WriteCalculixDeck(bad, VecX::Zero(bad.num_dofs()), std::nullopt, path), Error);
 }
 
 TEST(CalculixRunner, ReportsAMissingExecutableAndAForeignDeck) {
   const Cantilever c = MakeCantilever(RailSection(), 1.0, 2);
   const fs::path dir = WorkDir("runner");
   const std::string path = (dir / "runner.inp").string();
-  calculix::WriteCalculixDeck(c.mesh, VecX::Zero(c.mesh.num_dofs()), std::nullopt, path);
+  WriteCalculixDeck(c.mesh, VecX::Zero(c.mesh.num_dofs()), std::nullopt, path);
   VecX u;
   std::string message;
-  calculix::CalculixRunOptions options;
+  CalculixRunOptions options;
   options.ccx = "/nonexistent/ccx";
-  EXPECT_FALSE(calculix::RunCalculix(path, &u, &message, options));
+  EXPECT_FALSE(RunCalculix(path, &u, &message, options));
   EXPECT_NE(message.find("not found"), std::string::npos) << message;
   const std::string foreign = (dir / "foreign.inp").string();
   std::ofstream(foreign) << "*NODE\n1,0.,0.,0.\n";
-  EXPECT_FALSE(calculix::RunCalculix(foreign, &u, &message));
+  EXPECT_FALSE(RunCalculix(foreign, &u, &message));
   EXPECT_NE(message.find("not a deck written by WriteCalculixDeck"), std::string::npos) << message;
 }
 
@@ -417,7 +415,7 @@ TEST(CalculixRunner, ReportsCcxErrorsWithTheirText) {
   const Cantilever c = MakeCantilever(RailSection(), 1.0, 2);
   const fs::path dir = WorkDir("ccx_error");
   const std::string path = (dir / "ccx_error.inp").string();
-  calculix::WriteCalculixDeck(c.mesh, VecX::Zero(c.mesh.num_dofs()), std::nullopt, path);
+  WriteCalculixDeck(c.mesh, VecX::Zero(c.mesh.num_dofs()), std::nullopt, path);
   // Break the deck the way a careless edit would: a Poisson ratio ccx refuses.
   std::ifstream in(path);
   std::stringstream ss;
@@ -430,9 +428,9 @@ TEST(CalculixRunner, ReportsCcxErrorsWithTheirText) {
   std::ofstream(path) << text;
   VecX u;
   std::string message;
-  EXPECT_FALSE(calculix::RunCalculix(path, &u, &message));
+  EXPECT_FALSE(RunCalculix(path, &u, &message));
   EXPECT_NE(message.find("Poisson"), std::string::npos) << message;
 }
 
 }  // namespace
-}  // namespace ferro::io
+}  // namespace ferro::calculix
