@@ -249,7 +249,9 @@ WheelsetTrackGeometry WheelsetTrackGeometry::Build(const WheelsetTrackSetup& set
     const Profile& r = g.rail_[i];
     g.r0_[i] = setup.nominal_radius[i];
     const double y_back = std::isnan(setup.flange_back[i]) ? w.y_min() : setup.flange_back[i];
-    if (y_back < w.y_min() - 1e-3 || y_back > w.y_min() + 2e-3)
+    // A wrong datum is off by tens of mm (a tape circle taken for the flange back); a measured
+    // wheel may start a few mm up its back face, which the instrument does not reach.
+    if (y_back < w.y_min() - 5e-3 || y_back > w.y_min() + 2e-3)
       diagnostics->Warning({w.source(), 0, 0}, "flange_back",
                            fmt::format("the {} wheel profile starts at y = {:.3f} mm but the flange back is set at "
                                        "{:.3f} mm; check the profile's origin (tape circle)",

@@ -92,6 +92,8 @@ void DeclareWheel(Archive* a, ContactCaseSpec* spec, int side, const std::string
              .range = schema::Within(-200.0, 0.0), .doc = "y of the flange back in the profile frame (tape circle 70 mm from it for EN 13715 wheels)",
              .parse_alternative = ParseAuto, .format_alternative = FormatAuto,
              .alternative_doc = "or `auto` (the profile's first point)"});
+  a->Number({.key = "tape_circle_y_mm", .value = &spec->wheel_refs[side].tape_circle_y, .noun = "a position", .unit = kMm,
+             .range = schema::Within(-200.0, 200.0), .doc = "y of the tape circle in the file (e.g. 70 for a wheel measured from its flange back): the profile is shifted to put it at the origin of the profile frame, where r0 applies at z = 0"});
 }
 
 void DeclareRail(Archive* a, ContactCaseSpec* spec, int side, const std::string* base_dir) {
@@ -248,7 +250,10 @@ void LoadProfile(const ContactCaseSpec::ProfileRef& ref, contact::ProfileKind ki
   o.referenced_from = where;
   for (size_t f = 0; f < kFormats.size(); ++f)
     if (kFormats[f].first == ref.format) o.format = static_cast<contact::ProfileFormat>(f);
-  if (auto pts = contact::ReadProfileFile(ref.path, o, d)) *points = *pts;
+  if (auto pts = contact::ReadProfileFile(ref.path, o, d)) {
+    *points = *pts;
+    for (double& y : points->y) y -= ref.tape_circle_y;
+  }
 }
 
 }  // namespace

@@ -118,6 +118,26 @@ TEST_F(ContactCli, ManchesterSweepWritesEveryStepAndWheel) {
   EXPECT_TRUE(fs::exists(out / "conicity.csv"));
 }
 
+// The worn heavy-haul pair, whose wheel file measures y from its flange back: with its tape circle
+// put 70 mm from it (tape_circle_y_mm) the sweep and the conicity run; with the file's datum
+// taken as the tape circle (both keys 0), it would sit 75.5 mm inside the rail head's centre and
+// the seating check refuses the case.
+TEST_F(ContactCli, WornHeavyHaulExampleRunsAndNeedsItsTapeCircleDatum) {
+  const std::string worn = std::string(FERRO_EXAMPLES_DIR) + "/contact-worn-heavy-haul/case.yaml";
+  const fs::path out = fs::temp_directory_path() / "ferro_contact_cli_worn";
+  fs::remove_all(out);
+  const RunResult r = RunFerro("contact " + worn + " --out " + out.string() + " --no-plots");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_TRUE(fs::exists(out / "contact_sweep.csv"));
+  const RunResult c = RunFerro("conicity " + worn + " --out " + out.string() + " --no-plots");
+  ASSERT_EQ(c.exit_code, 0) << c.output;
+  const RunResult bad =
+      RunFerro("contact " + worn + " --out " + out.string() +
+               " --no-plots --set wheelset.wheels.left.tape_circle_y_mm=0 --set wheelset.wheels.left.flange_back_mm=0");
+  EXPECT_EQ(bad.exit_code, 2) << bad.output;
+  EXPECT_NE(bad.output.find("tape circle lies -75.5 mm from the rail profile origin"), std::string::npos) << bad.output;
+}
+
 TEST_F(ContactCli, KikPiotrowskiSweepReportsItsPatch) {
   // `--set contact.normal_model=kik_piotrowski` on the SIMPACK case: every row has a patch
   // (area, peak pressure) and the centred step's left peak lies within 15 % of CONTACT's 338.3 MPa
