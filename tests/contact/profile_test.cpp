@@ -87,18 +87,24 @@ TEST(S1002, BreakpointsAreContinuous) {
     EXPECT_NEAR(S1002RadiusIncrementMm(s - 1e-9), S1002RadiusIncrementMm(s + 1e-9), kJump * test::TolScale()) << s;
 }
 
+/* The profile file at `file` read as `kind`; a test failure with the reader's messages if not. */
+std::optional<ProfilePoints> ReadAs(const std::string& file, ProfileKind kind) {
+  Diagnostics d;
+  ProfileReadOptions o;
+  o.kind = kind;
+  std::optional<ProfilePoints> pts = ReadProfileFile(file, o, &d);
+  EXPECT_TRUE(pts) << d.Format();
+  return pts;
+}
+
 TEST(S1002, GeneratedMatchesManchesterSimpackFile) {
   const std::string file = Reference() + "/profiles/MBench_S1002_v3.prw";
   FERRO_REQUIRE_REFERENCE_FILE(std::filesystem::exists(file), file);
-  Diagnostics d;
-  ProfileReadOptions o;
-  o.kind = ProfileKind::kWheel;
-  auto pts = ReadProfileFile(file, o, &d);
-  ASSERT_TRUE(pts) << d.Format();
+  std::optional<ProfilePoints> pts = ReadAs(file, ProfileKind::kWheel);
+  ASSERT_TRUE(pts);
   const Profile p = Profile::Build(MakeS1002());
   // The file points lie on our spline within 1e-3 mm (formula vs file < 1e-4 mm, checked when the
-  // data were collected;
-  // the rest is our spline's chord error at 0.25 mm sampling).
+  // data were collected; the rest is our spline's chord error at 0.25 mm sampling).
   constexpr double kTol = 1e-6;
   EXPECT_LT(MaxDeviation(p, *pts, -0.0699, 0.06), kTol * test::TolScale());
 }
@@ -106,16 +112,12 @@ TEST(S1002, GeneratedMatchesManchesterSimpackFile) {
 TEST(Rail60E1, GeneratedMatchesEn15302RailAt1in20) {
   const std::string file = Reference() + "/profiles/en15302/SUIC519A.dat";
   FERRO_REQUIRE_REFERENCE_FILE(std::filesystem::exists(file), file);
-  Diagnostics d;
-  ProfileReadOptions o;
-  o.kind = ProfileKind::kRail;
-  auto pts = ReadProfileFile(file, o, &d);
-  ASSERT_TRUE(pts) << d.Format();
+  std::optional<ProfilePoints> pts = ReadAs(file, ProfileKind::kRail);
+  ASSERT_TRUE(pts);
   const Profile p = Profile::Build(InclineRail(Make60E1(), std::atan(1.0 / 20.0)));
   AlignLikeGauge(p, &*pts);
   // The file fits the arcs at 1:20 with rms 8.3e-3 mm, checked when the data were collected (its
-  // origin is elsewhere:
-  // aligned here at the top and the gauge point).
+  // origin is elsewhere: aligned here at the top and the gauge point).
   constexpr double kTol = 0.05e-3;
   EXPECT_LT(MaxDeviation(p, *pts, -0.030, 0.030), kTol * test::TolScale());
 }
@@ -123,11 +125,8 @@ TEST(Rail60E1, GeneratedMatchesEn15302RailAt1in20) {
 TEST(Rail60E1, ManchesterRailIsInclined1in40) {
   const std::string file = Reference() + "/profiles/MBench_UIC60_v3.prr";
   FERRO_REQUIRE_REFERENCE_FILE(std::filesystem::exists(file), file);
-  Diagnostics d;
-  ProfileReadOptions o;
-  o.kind = ProfileKind::kRail;
-  auto pts = ReadProfileFile(file, o, &d);
-  ASSERT_TRUE(pts) << d.Format();
+  std::optional<ProfilePoints> pts = ReadAs(file, ProfileKind::kRail);
+  ASSERT_TRUE(pts);
   const Profile p40 = Profile::Build(InclineRail(Make60E1(), std::atan(1.0 / 40.0)));
   const Profile p20 = Profile::Build(InclineRail(Make60E1(), std::atan(1.0 / 20.0)));
   ProfilePoints a40 = *pts, a20 = *pts;

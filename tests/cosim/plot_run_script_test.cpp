@@ -8,6 +8,8 @@
 
 #include <gtest/gtest.h>
 
+#include "../common/run_ferro.h"
+
 #include <sys/wait.h>
 
 #include <array>
@@ -21,21 +23,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Result {
-  int exit_code{-1};
-  std::string output;
-};
-
-Result Shell(const std::string& cmd) {
-  Result r;
-  FILE* pipe = popen((cmd + " 2>&1").c_str(), "r");
-  if (pipe == nullptr) return r;
-  std::array<char, 4096> buffer{};
-  while (fgets(buffer.data(), buffer.size(), pipe) != nullptr) r.output += buffer.data();
-  const int status = pclose(pipe);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
+using Result = ferro::test::RunResult;
+const auto Shell = ferro::test::RunShell;
 
 bool HaveMatplotlib() { return Shell("/usr/bin/python3 -c 'import numpy, matplotlib'").exit_code == 0; }
 

@@ -273,6 +273,19 @@ TEST_P(Vehicles, StaticEquilibriumOnHeldWheelsets) {
    the two frames on the primary springs), K = [[K2, −K2], [−K2, K1 + K2]],
    M = diag(m_sprung, 2 m_frame). Started in the hand model's lowest mode shape; the period is
    measured from the zero crossings of the carbody height. */
+/* The initial state with the car body (and the pivots, where the model has them) raised by
+   `z_car` and the bogie frames by `z_frames`, then assembled. */
+mb::State DisplacedInBounceMode(const mb::Model& m, const mb::State& initial, double z_car, double z_frames) {
+  mb::State s = initial;
+  for (const auto& name : {"carbody", "pivot_front", "pivot_rear"}) {
+    const int b = m.BodyByName(name);
+    if (b >= 0) mb::Position(s.q, mb::BodyIndex{b}).z() += z_car;
+  }
+  for (const char* f : kFrames) mb::Position(s.q, mb::BodyIndex{Body(m, f)}).z() += z_frames;
+  mb::AssembleConfiguration(m, &s);
+  return s;
+}
+
 TEST_P(Vehicles, BounceFrequencyMatchesTheTwoMassHandModel) {
   const VehicleData& v = *GetParam();
   MbsSpec spec = Load(v);
@@ -288,13 +301,7 @@ TEST_P(Vehicles, BounceFrequencyMatchesTheTwoMassHandModel) {
   LowestMode(K, M, &omega, &shape);
   const double f_hand = omega / (2 * std::numbers::pi);
   const double amp = 0.005 / shape[0];  // 5 mm at the carbody
-  mb::State s = spec.initial;
-  for (const auto& name : {"carbody", "pivot_front", "pivot_rear"}) {
-    const int b = m.BodyByName(name);
-    if (b >= 0) mb::Position(s.q, mb::BodyIndex{b}).z() += amp * shape[0];
-  }
-  for (const char* f : kFrames) mb::Position(s.q, mb::BodyIndex{Body(m, f)}).z() += amp * shape[1];
-  mb::AssembleConfiguration(m, &s);
+  const mb::State s = DisplacedInBounceMode(m, spec.initial, amp * shape[0], amp * shape[1]);
   const int car = Body(m, "carbody");
   const double period = FreeDecayPeriod(m, s, mb::BodyIndex{car}, 2, v.z_car, 4.5 / f_hand);
   ASSERT_GT(period, 0.0);
@@ -337,13 +344,7 @@ TEST_P(Vehicles, BounceDecayRateMatchesTheDampedTwoMassHandModel) {
   Eigen::Vector2d shape;
   LowestMode(K, M, &omega, &shape);
   const double amp = 0.005 / shape[0];
-  mb::State s = spec.initial;
-  for (const auto& name : {"carbody", "pivot_front", "pivot_rear"}) {
-    const int b = m.BodyByName(name);
-    if (b >= 0) mb::Position(s.q, mb::BodyIndex{b}).z() += amp * shape[0];
-  }
-  for (const char* f : kFrames) mb::Position(s.q, mb::BodyIndex{Body(m, f)}).z() += amp * shape[1];
-  mb::AssembleConfiguration(m, &s);
+  const mb::State s = DisplacedInBounceMode(m, spec.initial, amp * shape[0], amp * shape[1]);
   const int car = Body(m, "carbody");
   mb::SimulationConfig cfg;
   cfg.t_end = 4.0;
