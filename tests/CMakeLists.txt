@@ -5,7 +5,7 @@ function(ferro_add_test_dir dir deps labels)
     get_filename_component(_name ${_src} NAME_WE)
     set(_labels ${labels})
     # Tests against analytical solutions carry the validation label wherever they live.
-    if(_name MATCHES "on_foundation|mbs_simulator|contact_geometry|hertz|creep|wheel_rail_contact|en15302|kik_piotrowski")
+    if(_name MATCHES "on_foundation|mbs_simulator|contact_geometry|hertz|creep|wheel_rail_contact|en15302|kik_piotrowski|worn_profile")
       list(APPEND _labels validation)
       list(REMOVE_DUPLICATES _labels)
     endif()
@@ -34,4 +34,4 @@ ferro_add_test_dir(cli "ferro::analyses" regression)
 
 # Every C++ source laid out as .clang-format says (scripts/setup.sh installs clang-format).
 add_test(NAME SourceLayout.EveryCppFileIsClangFormatted COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-format)
-set_tests_properties(SourceLayout.EveryCppFileIsClangFormatted PROPERTIES LABELS unit)
+set_tests_properties(SourceLayout.EveryCppFileIsClangFormatted PROPERTIES LABELS unit SKIP_RETURN_CODE 77)

@@ -66,7 +66,7 @@ std::unique_ptr<const ferro::analyses::LoadedRun> Load(const RunOptions& o, bool
                                       : o.deployment == "in_process" ? DeploymentChoice::kInProcess
                                                                      : DeploymentChoice::kFile;
   ferro::analyses::ModelSource source = ferro::analyses::ModelSource::File(o.run_path);
-  if (!o.base_dir.empty()) {  // a run built from text, handed to the track program (io::RunMapped)
+  if (!o.base_dir.empty()) {  // a run built from text, handed to the track program (analyses::RunOnTrack, mapped)
     std::ifstream in(o.run_path, std::ios::binary);
     source.text = std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
     source.base_dir = o.base_dir;

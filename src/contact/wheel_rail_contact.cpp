@@ -306,7 +306,8 @@ double OscillationCentre(const F& balance, double centred, double lo, double hi)
    J = ∫ dy/√(F(y1) − F(y)), and the cone of the same wavelength (Klingel, λ = 2π √(e0 r0/tan γe))
    has tan γe = (π/J)², independent of e0 and r0. J by the midpoint rule in u, y = c + ŷ sin u,
    which removes the 1/√ end-point singularities. Returns 0 when Δr vanishes over the whole
-   oscillation (no steering: infinite wavelength), NaN when no oscillation of that amplitude exists. */
+   oscillation (no steering: infinite wavelength), NaN when no oscillation of that amplitude exists
+   (also when Δr falls with y: negative conicity has no kinematic oscillation). */
 double NonlinearIntegrationConicity(const SampledDeltaR& d, double amp, double* centre) {
   const auto balance = [&](double y1) { return d.Integral(y1 + 2.0 * amp) - d.Integral(y1); };
   const double y1 = OscillationCentre(balance, -amp, d.y_lo(), d.y_hi() - 2.0 * amp);
@@ -314,19 +315,22 @@ double NonlinearIntegrationConicity(const SampledDeltaR& d, double amp, double* 
   if (std::isnan(y1)) return kNaN;
   constexpr int kNodes = 4000;
   const double f1 = d.Integral(y1);
-  double j = 0.0, largest = 0.0;
+  double j = 0.0, largest = 0.0, smallest = 0.0;
   bool turns_back = false;
   for (int k = 0; k < kNodes; ++k) {
     const double u = kPi * ((k + 0.5) / kNodes - 0.5);
     const double q = f1 - d.Integral(*centre + amp * std::sin(u));  // (e0 r0) ψ²
     largest = std::max(largest, q);
+    smallest = std::min(smallest, q);
     if (q <= 0.0)
       turns_back = true;
     else
       j += amp * std::cos(u) / std::sqrt(q);
   }
-  if (largest < 1e-18) return 0.0;  // Δr ≡ 0 over the oscillation (1e-18 m²: far below any profile's Δr)
-  if (turns_back) return kNaN;      // the heading vanishes inside: Δr not monotonic enough for this ŷ
+  // Δr ≡ 0 over the oscillation (1e-18 m²: far below any profile's Δr). A Δr that falls with y
+  // (negative conicity: a hollow-worn tread) gives ψ² < 0 throughout: no oscillation, NaN below.
+  if (largest < 1e-18 && smallest > -1e-18) return 0.0;
+  if (turns_back) return kNaN;  // the heading vanishes inside: Δr not monotonic enough for this ŷ
   j *= kPi / kNodes;
   return (kPi / j) * (kPi / j);
 }

@@ -241,6 +241,7 @@ void DeclareConicity(Archive* a, ConicitySpec* c) {
           .doc = "the amplitudes of EN 15302's equivalent conicity"});
 }
 
+// clang-format on
 /* Loads one profile file named in the case; its problems are cited at the `profile` key. */
 void LoadProfile(const ContactCaseSpec::ProfileRef& ref, contact::ProfileKind kind, const SourceLocation& where,
                  contact::ProfilePoints* points, Diagnostics* d) {
@@ -255,6 +256,7 @@ void LoadProfile(const ContactCaseSpec::ProfileRef& ref, contact::ProfileKind ki
     for (double& y : points->y) y -= ref.tape_circle_y;
   }
 }
+// clang-format off
 
 }  // namespace
 

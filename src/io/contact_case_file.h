@@ -80,7 +80,8 @@ struct ContactCaseSpec {
     bool mirror_y{false};
     double smoothing{0.0};
     double inclination{0.0};
-    /// Wheels: y of the tape circle in the file's own frame (after its format's conversion), m;
+    /// Wheels: y of the tape circle in the file's own frame (after its format's conversion and
+    /// mirror_y), m;
     /// the points are shifted by −tape_circle_y so that it becomes the origin of frame P.
     double tape_circle_y{0.0};
   };

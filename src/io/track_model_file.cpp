@@ -320,6 +320,7 @@ void DeclareFoundationType(Archive* a, track::FoundationTypeSpec* f) {
 /* ---------------------------------------------------------------------------------------- */
 /* Geometry: straight, rails, alignment.                                                     */
 
+// clang-format on
 /* Checks a rail's samples: at least 2, first at s = 0, s increasing, (t, n, b) orthonormal and
    right-handed. */
 void ValidateRailSamples(Diagnostics* d, const std::string& path, const SourceLocation& owner,
@@ -332,7 +333,8 @@ void ValidateRailSamples(Diagnostics* d, const std::string& path, const SourceLo
   const auto report = [&](const SourceLocation& where, const std::string& message) {
     ++errors;
     if (errors <= kMaxSampleErrorsPerRail) d->Error(where, path, message);
-    if (errors == kMaxSampleErrorsPerRail + 1) d->Error(where, path, "further problems in this rail's samples are not reported");
+    if (errors == kMaxSampleErrorsPerRail + 1)
+      d->Error(where, path, "further problems in this rail's samples are not reported");
   };
   if (std::abs(rail.samples.front().s) > kLengthTolerance) {
     report(rail.samples.front().where,
@@ -367,11 +369,13 @@ void ValidateRailSamples(Diagnostics* d, const std::string& path, const SourceLo
       }
     }
     if (orthonormal && p.t_W.cross(p.n_W).dot(p.b_W) < 0.0) {
-      report(p.where, "the frame (t, n, b) is left-handed; expected b = t × n, got b = −(t × n); "
-                      "hint: n points to the left of the direction of travel, b up");
+      report(p.where,
+             "the frame (t, n, b) is left-handed; expected b = t × n, got b = −(t × n); "
+             "hint: n points to the left of the direction of travel, b up");
     }
   }
 }
+// clang-format off
 
 void DeclareStraight(Archive* a, TrackFileSpec* fs, Diagnostics* d) {
   TrackFileSpec::Straight* st = &fs->straight;

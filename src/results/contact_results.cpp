@@ -1,5 +1,6 @@
 #include "results/contact_results.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -190,6 +191,10 @@ ContactRunSummary RunConicity(const io::ContactCaseSpec& spec, const contact::Wh
     table += fmt::format("  {:14.3f} {:12.4f} {:12.4f} {:9.4f} {:11.4f}\n", amps[k] * 1e3, tan_ge[k], centres[k] * 1e3,
                          tan_ge_harmonic[k], tan_ge_regression[k]);
   }
+  if (std::any_of(tan_ge.begin(), tan_ge.end(), [](double v) { return std::isnan(v); }))
+    table +=
+        "  nan: no kinematic oscillation of that amplitude (EN 15302's reference procedure); where the harmonic and\n"
+        "  regression values are negative, the rolling-radius difference falls with y (negative conicity)\n";
   summary.steps = static_cast<int>(ys.size());
   summary.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
   summary.text = table;

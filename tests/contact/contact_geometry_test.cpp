@@ -95,6 +95,22 @@ void ExactCone(double y, double* r_left, double* r_right, double* gamma_left, do
   residual(z, phi, 1, r_right, gamma_right);
 }
 
+// The flange-back warning: a flange back more than 5 mm outside the wheel profile's first point
+// (a measured wheel may start a few mm up its back face) or more than 2 mm inside it is reported;
+// within those bounds it is not. The cone starts at y = −50 mm.
+TEST(WheelsetTrackGeometry, WarnsOfAFlangeBackFarFromTheProfilesFirstPoint) {
+  for (const auto& [flange_back, warns] :
+       {std::pair{-0.0551, true}, std::pair{-0.0545, false}, std::pair{-0.0485, false}, std::pair{-0.0479, true}}) {
+    WheelsetTrackSetup s = ConeSetup();
+    s.flange_back = {flange_back, flange_back};
+    s.back_to_back = 1.4 + 2.0 * (flange_back + 0.05);  // the tape circle stays 0.75 m out
+    Diagnostics d;
+    const WheelsetTrackGeometry g = WheelsetTrackGeometry::Build(s, &d);
+    EXPECT_TRUE(g.ok()) << d.Format();
+    EXPECT_EQ(d.Format().find("flange_back") != std::string::npos, warns) << flange_back << ": " << d.Format();
+  }
+}
+
 TEST(ConicalWheelsOnKnifeEdgeRails, RollingRadiusDifferenceAndContactAngleAreExact) {
   Diagnostics d;
   const auto g = WheelsetTrackGeometry::Build(ConeSetup(), &d);

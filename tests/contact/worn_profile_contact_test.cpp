@@ -5,7 +5,10 @@
 /// −1.3 mrad, yaw 5 mrad, 127 kN vertical. CONTACT (ref_out of the test bank,
 /// data/contact/contact_t1_force_cp/README.md) finds two patches: the tread at rail y = −3.49 mm,
 /// wheel y = 56.67 mm, FN 127.1 kN, p_max 1695 MPa; and the gauge corner at rail y = −34.90 mm,
-/// wheel y = 25.18 mm, FN 4.81 kN, p_max 650 MPa.
+/// wheel y = 25.18 mm, FN 4.81 kN, p_max 650 MPa. CONTACT's case also brakes (longitudinal creepage
+/// 1.4 %, FX 25 kN) with a friction that falls to 0.20 at the gauge corner; Ferro's wheel rolls
+/// freely here at μ = 0.35. Only the normal problem is compared, which the tangential one barely
+/// changes on steel (equal elastic constants: no coupling of the two in a half-space).
 
 #include <cmath>
 #include <cstdio>
@@ -69,10 +72,11 @@ WheelForces RightWheelUnderLoad(const WheelsetTrackGeometry& g, NormalModel mode
     CalcWheelForces(g, p, Side::kRight, RollingState(g, pose, 1.0), rail, &ws, &memory, f);
     return f->f_T.z();
   };
-  // Bisection on the height: from just touching (no load) down to 2 mm lower.
+  // Bisection on the height z (up): `hi` carries no load, `lo` more than `load`.
   double hi = 5e-3, lo = -5e-3;
   WheelForces f;
   while (vertical(hi, &f) > 0.0) hi += 5e-3;
+  while (vertical(lo, &f) < load) lo -= 5e-3;
   for (int i = 0; i < 200 && hi - lo > 1e-12; ++i) {
     const double mid = 0.5 * (hi + lo);
     (vertical(mid, &f) > load ? lo : hi) = mid;
@@ -101,9 +105,9 @@ TEST(WornProfileContact, HeavyHaulWheelOnItsRailAgainstContactsTestCase) {
   Print("Hertz", hertz);
   Print("Kik-Piotrowski", kp);
   // The gauge-corner patch (contact angle > 60°), found by both normal models: its place on rail
-  // and wheel within the 0.5 mm the contact positions are asked to meet, and its share of the
-  // load within each model's bias on a small, strongly curved patch (measured: Hertz −8.9 %,
-  // Kik–Piotrowski −3.2 %, which is nearer CONTACT's exact half-space solution).
+  // and wheel within the 0.5 mm the contact positions are asked to meet. Its share of the load
+  // is held to bands around what was measured (Hertz −8.9 %, Kik–Piotrowski −3.2 %): each model's
+  // own bias on a small patch on the curved gauge corner, to flag a change, not an agreement.
   constexpr double kPosition = 0.5e-3;
   for (const auto& [f, load_tol] : {std::pair{&hertz, 0.10}, std::pair{&kp, 0.05}}) {
     int corner = -1;
@@ -126,8 +130,9 @@ TEST(WornProfileContact, HeavyHaulWheelOnItsRailAgainstContactsTestCase) {
     // The tread: CONTACT takes the conformal region from rail y ≈ −26 to +6 mm as one patch
     // (127.1 kN, reference point at rail y = −3.49 mm, wheel 56.67 mm); Ferro finds its two
     // interpenetration minima as two patches. Their load-weighted centre, Hertz: rail −4.26 mm,
-    // wheel 55.9 mm; Kik–Piotrowski: −6.0 mm, 55.1 mm. Asked: the load, and the centre within
-    // 3 mm, the width of a strip of CONTACT's merged patch (not a fine check; docs/contact.md).
+    // wheel 55.9 mm; Kik–Piotrowski: −6.0 mm, 55.1 mm. This is the open conformal-contact gap
+    // (docs/contact.md §6), not an agreement: the 3 mm below is a band around the measured
+    // offsets (0.8 and 2.5 mm) that flags a change, against a patch 32 mm wide.
     // The tread's normal load (the vertical 127 kN is prescribed; its split into normal forces
     // follows the contact angles): 1 % (measured Hertz −0.2 %, Kik–Piotrowski +0.4 %).
     EXPECT_NEAR(tread_load / 127.1e3, 1.0, 1e-2 * test::TolScale());

@@ -131,6 +131,23 @@ TEST_F(ContactCli, WornHeavyHaulExampleRunsAndNeedsItsTapeCircleDatum) {
   EXPECT_TRUE(fs::exists(out / "contact_sweep.csv"));
   const RunResult c = RunFerro("conicity " + worn + " --out " + out.string() + " --no-plots");
   ASSERT_EQ(c.exit_code, 0) << c.output;
+  // The hollow-worn tread's Δr falls with y: negative harmonic conicity at 2 mm, and no
+  // oscillation for EN 15302's reference procedure (nan, explained under the table).
+  std::ifstream csv(out / "conicity.csv");
+  std::string line;
+  bool seen = false;
+  while (std::getline(csv, line)) {
+    if (line.rfind("2.0000,", 0) != 0) continue;
+    seen = true;
+    std::vector<std::string> cells;
+    std::stringstream row(line);
+    for (std::string cell; std::getline(row, cell, ',');) cells.push_back(cell);
+    ASSERT_EQ(cells.size(), 6u) << line;
+    EXPECT_EQ(cells[1], "nan") << line;
+    EXPECT_LT(std::stod(cells[3]), -0.01) << line;
+  }
+  EXPECT_TRUE(seen) << "no 2 mm row in conicity.csv";
+  EXPECT_NE(c.output.find("nan: no kinematic oscillation"), std::string::npos) << c.output;
   const RunResult bad =
       RunFerro("contact " + worn + " --out " + out.string() +
                " --no-plots --set wheelset.wheels.left.tape_circle_y_mm=0 --set wheelset.wheels.left.flange_back_mm=0");

@@ -269,10 +269,6 @@ TEST_P(Vehicles, StaticEquilibriumOnHeldWheelsets) {
   EXPECT_NEAR(sum, v.total_mass * kG, kForceRelTol * v.total_mass * kG * ferro::test::TolScale());
 }
 
-/* Carbody bounce, wheelsets held, undamped: two masses (sprung mass on the secondary springs,
-   the two frames on the primary springs), K = [[K2, −K2], [−K2, K1 + K2]],
-   M = diag(m_sprung, 2 m_frame). Started in the hand model's lowest mode shape; the period is
-   measured from the zero crossings of the carbody height. */
 /* The initial state with the car body (and the pivots, where the model has them) raised by
    `z_car` and the bogie frames by `z_frames`, then assembled. */
 mb::State DisplacedInBounceMode(const mb::Model& m, const mb::State& initial, double z_car, double z_frames) {
@@ -286,6 +282,10 @@ mb::State DisplacedInBounceMode(const mb::Model& m, const mb::State& initial, do
   return s;
 }
 
+/* Carbody bounce, wheelsets held, undamped: two masses (sprung mass on the secondary springs,
+   the two frames on the primary springs), K = [[K2, −K2], [−K2, K1 + K2]],
+   M = diag(m_sprung, 2 m_frame). Started in the hand model's lowest mode shape; the period is
+   measured from the zero crossings of the carbody height. */
 TEST_P(Vehicles, BounceFrequencyMatchesTheTwoMassHandModel) {
   const VehicleData& v = *GetParam();
   MbsSpec spec = Load(v);
