@@ -11,6 +11,7 @@ through the samples: the V's corner is rounded over about one spacing).
 
 Sample run (from this folder):  /usr/bin/python3 make_dipped_weld_record.py
 """
+from irregularity_record import write_record
 
 LENGTH = 400.0      # m
 SPACING = 0.05      # m
@@ -25,16 +26,11 @@ def value_mm(s):
 
 
 def main():
-    with open("dipped_weld_vertical_profile.csv", "w") as f:
-        f.write("# Ferro irregularity record (synthetic, made by make_dipped_weld_record.py; CC0): one dipped weld,\n")
-        f.write(f"# a V of 2 alpha = {2e3 * ALPHA:.1f} mrad, {1e3 * ALPHA * HALF_LENGTH:.2f} mm deep, at s = {WELD_S:.1f} m.\n")
-        f.write("# Component: vertical profile (both rails), up positive. 0.05 m spacing.\n")
-        f.write("distance_m,value_mm\n")
-        n = int(round(LENGTH / SPACING))
-        for i in range(n + 1):
-            s = i * SPACING
-            f.write(f"{s:.2f},{value_mm(s):.4f}\n")
-
+    write_record("dipped_weld_vertical_profile.csv",
+                 ["Ferro irregularity record (synthetic, made by make_dipped_weld_record.py; CC0): one dipped weld,",
+                  f"a V of 2 alpha = {2e3 * ALPHA:.1f} mrad, {1e3 * ALPHA * HALF_LENGTH:.2f} mm deep, at s = {WELD_S:.1f} m.",
+                  "Component: vertical profile (both rails), up positive. 0.05 m spacing."],
+                 LENGTH, SPACING, value_mm)
 
 if __name__ == "__main__":
     main()

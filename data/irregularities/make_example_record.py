@@ -8,6 +8,8 @@ Sample run (from this folder):  /usr/bin/python3 make_example_record.py
 """
 import math
 
+from irregularity_record import write_record
+
 LENGTH = 120.0   # m
 SPACING = 0.25   # m
 # (wavelength m, amplitude mm, phase rad): long waves dominate, as in real track.
@@ -24,15 +26,10 @@ def value_mm(s):
 
 
 def main():
-    with open("example_vertical_profile.csv", "w") as f:
-        f.write("# Ferro example irregularity record (synthetic, made by make_example_record.py; CC0).\n")
-        f.write("# Component: vertical profile (mean of both rails), up positive. 0.25 m spacing.\n")
-        f.write("distance_m,value_mm\n")
-        n = int(round(LENGTH / SPACING))
-        for i in range(n + 1):
-            s = i * SPACING
-            f.write(f"{s:.2f},{value_mm(s):.4f}\n")
-
+    write_record("example_vertical_profile.csv",
+                 ["Ferro example irregularity record (synthetic, made by make_example_record.py; CC0).",
+                  "Component: vertical profile (mean of both rails), up positive. 0.25 m spacing."],
+                 LENGTH, SPACING, value_mm)
 
 if __name__ == "__main__":
     main()
