@@ -110,7 +110,8 @@ double TrackShiftForceRmsLimit(double static_axle_load_n, double alpha) {
 double BogieFrameAccelerationRmsLimit(double bogie_mass_kg) {
   FERRO_THROW_UNLESS(
       std::isfinite(bogie_mass_kg) && bogie_mass_kg > 0.0 && bogie_mass_kg < kBogieMassWithoutYPlusLimitKg,
-      fmt::format("expected a bogie mass in (0, 60000) kg for the ÿ+ limit, got {}", bogie_mass_kg));
+      fmt::format("expected a bogie mass in (0, {}) kg for the ÿ+ limit, got {}", kBogieMassWithoutYPlusLimitKg,
+                  bogie_mass_kg));
   return 0.5 * (12.0 - bogie_mass_kg / 1000.0 / 5.0);
 }
 

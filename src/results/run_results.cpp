@@ -37,6 +37,7 @@ RunResultWriter::RunResultWriter(const cosim::CoupledModel& model, const cosim::
       parameters_(parameters),
       dir_(dir),
       label_(label),
+      flexible_(label == "flexible"),
       progress_(progress),
       history_(model, parameters) {
   fs::create_directories(dir);
@@ -68,7 +69,7 @@ RunResultWriter::RunResultWriter(const cosim::CoupledModel& model, const cosim::
       for (const char* q : {"Y", "Q", "Y_Q", "dQ_Q", "Tgamma", "n", "contact_y", "contact_angle", "penetration"})
         std::fprintf(wheels_, ",%s.%s.%s", w.c_str(), s, q);
       for (const char* q : {"uy", "uz", "rx"}) std::fprintf(rails_, ",%s.%s.%s", w.c_str(), s, q);
-      if (label_ == "flexible")
+      if (flexible_)
         for (const char* q : {"pad_Fy", "pad_Fz", "sleeper_Fz"}) std::fprintf(rails_, ",%s.%s.%s", w.c_str(), s, q);
     }
   }
@@ -174,7 +175,7 @@ bool RunResultWriter::OnFrame(const cosim::RunFrame& f) {
                    w.n_contacts, w.contact_y, w.contact_angle, w.penetration);
       const cosim::RailKinematics& r = f.coupling->rail(2 * k + side);
       std::fprintf(rails_, ",%.6e,%.6e,%.6e", r.d_T.y(), r.d_T.z(), r.theta_T.x());
-      const bool flexible = label_ == "flexible";
+      const bool flexible = flexible_;
       const cosim::SleeperLoad& sleeper = f.coupling->sleeper_load(2 * k + side);
       if (flexible)
         std::fprintf(rails_, ",%.6e,%.6e,%.6e", sleeper.pad_lateral, sleeper.pad_vertical, sleeper.foundation);
@@ -408,14 +409,14 @@ std::string RunResultWriter::Finish(const cosim::RunOutcome& outcome) {
   // Track loading under each wheel (after skip_time): the rail's deflection, on the FE track the
   // rail-seat and foundation loads of the sleeper nearest to the wheel, and the dynamic factor.
   {
-    const bool flexible = label_ == "flexible";
+    const bool flexible = flexible_;
+    const auto flex = [&](double v) { return any && flexible ? json(v) : json(nullptr); };
     json per_wheel = json::object();
     double worst_factor = 0.0, worst_pad = 0.0, worst_foundation = 0.0, worst_deflection = 0.0;
     for (size_t wheel = 0; wheel < track_load_max_.size(); ++wheel) {
       const TrackLoadMaxima& tm = track_load_max_[wheel];
       const WheelMaxima& wm = wheel_max_[wheel];
       const double factor = wm.q0 > 0.0 ? wm.max_q / wm.q0 : 0.0;
-      const auto flex = [&](double v) { return any && flexible ? json(v) : json(nullptr); };
       per_wheel[fmt::format("{}.{}", name_of(wheel / 2), kSides[wheel % 2])] = {
           {"max_rail_deflection_m", flex(tm.max_deflection)},
           {"max_pad_vertical_N", flex(tm.max_pad_vertical)},
@@ -429,9 +430,9 @@ std::string RunResultWriter::Finish(const cosim::RunOutcome& outcome) {
     }
     j["track_loading"] = {
         {"wheels", per_wheel},
-        {"max_rail_deflection_m", any && flexible ? json(worst_deflection) : json(nullptr)},
-        {"max_pad_vertical_N", any && flexible ? json(worst_pad) : json(nullptr)},
-        {"max_sleeper_foundation_N", any && flexible ? json(worst_foundation) : json(nullptr)},
+        {"max_rail_deflection_m", flex(worst_deflection)},
+        {"max_pad_vertical_N", flex(worst_pad)},
+        {"max_sleeper_foundation_N", flex(worst_foundation)},
         {"max_dynamic_factor_Qmax_over_Q0", value(worst_factor)},
         {"partial", track_load_partial_},
         {"what", flexible ? "after skip_time: the largest downward rail deflection under each wheel; the largest "

@@ -59,6 +59,7 @@ class RunResultWriter final : public cosim::RunObserver {
   cosim::RunParameters parameters_;
   std::string dir_;
   std::string label_;
+  bool flexible_{false};  ///< label_ is "flexible": the FE track, whose rails and sleepers are written
   bool progress_{false};
   std::FILE* wheelsets_{nullptr};
   std::FILE* wheels_{nullptr};
