@@ -100,6 +100,9 @@ inline double LookUpEnvelope(const Envelope& env, double inv_dy, double y, doubl
 /* Fills a ContactPoint from a converged pair. */
 void FillPoint(const Surfaces& S, const Eigen::Isometry3d& X_TR, const PairEval& e, double s_w, double s_r,
                ContactPoint* c) {
+  // A new search: no patch sampled here yet (ContactPoint::gap_samples_*).
+  c->gap_samples_low = c->gap_samples_high = -1;
+  c->gap_coarsening = 0;
   c->s_w = s_w;
   c->s_r = s_r;
   c->y_wheel = e.wq.y;
@@ -653,6 +656,7 @@ void WheelsetTrackGeometry::CalcWheelContactsBruteForce(Side side, const Eigen::
     double theta = 0.0, s_r = 0.0;
     const double gap = D(s_w, &theta, &s_r);
     ContactPoint& c = out->points[out->count++];
+    c = ContactPoint{};
     c.s_w = s_w;
     c.s_r = s_r;
     c.theta = theta;

@@ -90,6 +90,11 @@ struct ContactPoint {
   /// The scan step there, m: the zone's edges are known to within it (hertz.h adds a quarter of
   /// it to u0, so that a zone the scan hardly resolves can only make the contact softer).
   double zone_resolution{0.0};
+  /// How the non-Hertzian patch's gap was sampled around this point (kik_piotrowski.h): the
+  /// samples below and above it along the wheel profile and the coarsening of their step; −1
+  /// until a patch is first evaluated after the search, which records them. Kept, the later
+  /// evaluations of one coupled step sample the same range (a smooth function of the rail).
+  int gap_samples_low{-1}, gap_samples_high{-1}, gap_coarsening{0};
   double contact_angle{0.0};                                          ///< γ, rad
   double rolling_radius{0.0};                                         ///< ρ, m
   double kappa_wx{0.0}, kappa_wy{0.0}, kappa_rx{0.0}, kappa_ry{0.0};  ///< convex positive, 1/m

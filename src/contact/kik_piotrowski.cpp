@@ -101,12 +101,14 @@ void Store(const Sample& s, int k, LateralGap* out) {
 }
 
 /* Walks from the contact point along the wheel profile in direction `dir` (±1 in s_w) with
- * step `step`; returns the samples in `side` and whether the walk ended inside the zone. */
+ * step `step`; returns the samples in `side` and whether the walk ended inside the zone. With
+ * `fixed` ≥ 0 it takes that many samples whatever the gap (a range kept from an earlier walk). */
 int Walk(const CrossSection& x, const ContactPoint& c, double g0, double eta_sign, int dir, double step, double reach,
-         std::array<Sample, kSideSamples>* side, bool* truncated) {
+         int fixed, std::array<Sample, kSideSamples>* side, bool* truncated) {
   double s_r = c.s_r;
   double previous_eta = 0.0;
-  for (int k = 0; k < kSideSamples; ++k) {
+  const int limit = fixed >= 0 ? std::min(fixed, kSideSamples) : kSideSamples;
+  for (int k = 0; k < limit; ++k) {
     const double s_w = c.s_w + dir * (k + 1) * step;
     if (s_w < 0.0 || s_w > x.wheel_length()) {
       *truncated = true;
@@ -119,11 +121,11 @@ int Walk(const CrossSection& x, const ContactPoint& c, double g0, double eta_sig
       return k;
     }
     (*side)[k] = s;
-    if (s.gap - g0 > reach) return k + 1;
+    if (fixed < 0 && s.gap - g0 > reach) return k + 1;
     previous_eta = s.eta;
   }
-  *truncated = true;
-  return kSideSamples;
+  if (fixed < 0 || limit == 0 || (*side)[limit - 1].gap - g0 <= reach) *truncated = true;
+  return limit;
 }
 
 /* Nodes of ∫_0^{π/2} f(sin t) cos² t dt in u, t = (π/2)u² (midpoint rule in u): sin t and the
@@ -179,6 +181,9 @@ void CalcLateralGap(const WheelsetTrackGeometry& g, Side side, const Eigen::Isom
   double half_width = B > 1.0 ? std::sqrt(reach / B) : std::sqrt(reach);
   if (c.zone_half_width > 0.0) half_width = std::min(half_width, std::max(c.zone_half_width, 0.2e-3));
   double step = std::clamp(half_width / 24.0, 2e-6, 0.25e-3);
+  const bool kept = c.gap_samples_low >= 0 && c.gap_samples_high >= 0;
+  int coarsening = kept ? c.gap_coarsening : 0;
+  for (int i = 0; i < coarsening; ++i) step *= 4.0;
   // Orientation of η along s_w (so that the samples can be stored by increasing η).
   double s_probe = c.s_r;
   const Sample probe = x.At(std::min(c.s_w + 1e-6, x.wheel_length()), &s_probe);
@@ -186,13 +191,17 @@ void CalcLateralGap(const WheelsetTrackGeometry& g, Side side, const Eigen::Isom
   std::array<Sample, kSideSamples> minus{}, plus{};
   int n_minus = 0, n_plus = 0;
   bool truncated = false;
+  // The kept range: s_w below the point is η below it when eta_sign > 0.
+  const int fixed_minus = kept ? (eta_sign > 0.0 ? c.gap_samples_low : c.gap_samples_high) : -1;
+  const int fixed_plus = kept ? (eta_sign > 0.0 ? c.gap_samples_high : c.gap_samples_low) : -1;
   for (int attempt = 0; attempt < 2; ++attempt) {
     bool cut_minus = false, cut_plus = false;
-    n_minus = Walk(x, c, centre.gap, eta_sign, -1, step, reach, &minus, &cut_minus);
-    n_plus = Walk(x, c, centre.gap, eta_sign, +1, step, reach, &plus, &cut_plus);
+    n_minus = Walk(x, c, centre.gap, eta_sign, -1, step, reach, fixed_minus, &minus, &cut_minus);
+    n_plus = Walk(x, c, centre.gap, eta_sign, +1, step, reach, fixed_plus, &plus, &cut_plus);
     truncated = cut_minus || cut_plus;
-    if (n_minus < kSideSamples && n_plus < kSideSamples) break;
+    if (kept || (n_minus < kSideSamples && n_plus < kSideSamples)) break;
     step *= 4.0;  // the zone is wider than estimated
+    ++coarsening;
   }
   // Assemble by increasing η.
   std::array<Sample, kSideSamples>& low = eta_sign > 0.0 ? minus : plus;
@@ -205,6 +214,9 @@ void CalcLateralGap(const WheelsetTrackGeometry& g, Side side, const Eigen::Isom
   for (int i = 0; i < n_high; ++i) Store(high[i], k++, out);
   out->count = k;
   out->truncated = truncated;
+  out->walked_low = n_low;
+  out->walked_high = n_high;
+  out->coarsening = coarsening;
 }
 
 void CalcKikPiotrowskiPatch(const LateralGap& gap, double delta, double E_star, const KikPiotrowskiParameters& p,
@@ -222,22 +234,23 @@ void CalcKikPiotrowskiPatch(const LateralGap& gap, double delta, double E_star, 
   const int c0 = gap.centre;
   const double g0 = gap.gap[c0], reach = p.epsilon * delta;
   const auto h = [&](int k) { return reach - (gap.gap[k] - g0); };
-  // The zone's edges: where h falls to zero (linear between samples), or the last sample
-  // (truncated). A ridge towards a shallower minimum does not end it: the valley is one patch.
+  // The zone's edges: the outermost zero crossings of h in the sampled range (linear between
+  // samples), or its end sample (truncated). A ridge towards a shallower minimum does not end it
+  // (the valley is one patch), and neither does a part where h dips below zero inside the range:
+  // a range kept over a coupled step's iterations then gives a patch continuous in the rail's
+  // position, where the connected part around the point would jump as a saddle of the gap
+  // crosses εδ (seen in a flat tread valley: 10.7 N ⇄ 194 N for 5 nm of rail).
   const auto edge = [&](int dir) {
-    int k = c0;
-    while (true) {
-      const int next = k + dir;
-      if (next < 0 || next >= gap.count) {
-        out->truncated = true;
-        return gap.eta[k];
-      }
-      if (h(next) <= 0.0) {
-        const double t = h(k) / (h(k) - h(next));
-        return gap.eta[k] + t * (gap.eta[next] - gap.eta[k]);
-      }
-      k = next;
+    const int end = dir < 0 ? 0 : gap.count - 1;
+    if (h(end) > 0.0) {
+      out->truncated = true;
+      return gap.eta[end];
     }
+    int k = end;
+    while (k != c0 && h(k - dir) <= 0.0) k -= dir;
+    const int inside = k - dir;  // h > 0 there (the centre has h = εδ > 0)
+    const double t = h(inside) / (h(inside) - h(k));
+    return gap.eta[inside] + t * (gap.eta[k] - gap.eta[inside]);
   };
   const double lo = edge(-1), hi = edge(+1);
   if (!(hi > lo)) return;

@@ -63,6 +63,13 @@ void CalcForcesAtContacts(const WheelsetTrackGeometry& g, const ContactModelPara
       // each patch spans its own virtual region: continuous as a point is born or swaps.
       LateralGap gap;
       CalcLateralGap(g, side, ws_state.X_TS, rail.X_TR, c, p.kik_piotrowski.epsilon * cf.penetration, &gap);
+      // The first evaluation after the search fixes the sampled range for the later ones.
+      ContactPoint& searched = out->geometry.points[k];
+      if (searched.gap_samples_low < 0) {
+        searched.gap_samples_low = gap.walked_low;
+        searched.gap_samples_high = gap.walked_high;
+        searched.gap_coarsening = gap.coarsening;
+      }
       CalcKikPiotrowskiPatch(gap, cf.penetration, E_star, p.kik_piotrowski, &patch);
       MoveToPressureCentre(g, side, gap, patch, &c);
       cf.pressure_centre = patch.pressure_centre;

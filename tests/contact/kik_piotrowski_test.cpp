@@ -363,5 +363,98 @@ TEST(KikPiotrowski, ManchesterSweepAgainstContact) {
   EXPECT_LT(Median(flange_y), kPosition * test::TolScale());
 }
 
+/* The front right wheel of Manchester vehicle 1 on the FE track (R 300 m curve, 80 km/h,
+   examples/realistic-track/manchester-vehicle1.yaml with normal_model kik_piotrowski) at
+   t = 0.5512 s, its pose and rail exactly as the coupled run had them: S1002 on 60E1 1:40 near
+   y = 1 mm, two tread contacts in one flat valley, the second born inside the first's region
+   (0.13 µm of its own depth, 35 µm shared). Its patch's connected part jumped as a saddle of the
+   gap a fraction of a micrometre away crossed εδ, which stopped the track's iterations. */
+struct FlatValleyState {
+  WheelsetTrackGeometry geometry;
+  WheelsetState wheelset;
+  RailState rail;
+};
+
+Eigen::Isometry3d Pose(const std::array<double, 9>& R, const Vec3& t) {
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.linear() = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(R.data());
+  X.translation() = t;
+  return X;
+}
+
+FlatValleyState FlatTreadValley() {
+  const std::string dir = std::string(FERRO_SOURCE_DIR) + "/data/profiles/";
+  Diagnostics d;
+  ProfileReadOptions wheel_options, rail_options;
+  rail_options.kind = ProfileKind::kRail;
+  const auto w = ReadProfileFile(dir + "S1002.csv", wheel_options, &d);
+  const auto r = ReadProfileFile(dir + "60E1.csv", rail_options, &d);
+  FlatValleyState out;
+  if (!w || !r) return out;
+  WheelsetTrackSetup s;
+  s.wheel = {*w, *w};
+  s.rail = {*r, *r};
+  s.rail_inclination = std::atan(1.0 / 40.0);
+  s.nominal_radius = {0.46, 0.46};
+  out.geometry = WheelsetTrackGeometry::Build(s, &d);
+  out.wheelset.X_TS =
+      Pose({0.99999999459188216, -0.00010400109177359566, -9.2694335309007473e-08, 0.00010400113308199899,
+            0.99999959740002586, 0.00089128197030912499, 0.0, -0.00089128197512928294, 0.9999996028081416},
+           Vec3(0.0, 0.00098113124897109276, 0.45830312543234403));
+  out.wheelset.v_TS = Vec3(22.222255249421284, 0.0062399489953916584, 0.018773334264167371);
+  out.wheelset.w_TS = Vec3(-0.013897452424418115, 48.312459226885423, -0.042634505991645054);
+  out.rail.X_TR = Pose(
+      {0.99999908810313987, 0.00068319691154117475, -0.0011649183958088768, -0.0006832043392122673, 0.9999997665980187,
+       -5.9782030557950662e-06, 0.0011649140396247511, 6.7740749071217464e-06, 0.99999932146446591},
+      Vec3(-9.9438940164928527e-05, -0.75297820472416632, -0.00087166592070582873));
+  out.rail.v_TR = Vec3(0.0015701323140423946, 0.00037321932387963247, 1.0643881190643182e-05);
+  out.rail.w_TR = Vec3(0.00072157192178131421, 0.020666798344320204, -0.0057265540135628713);
+  return out;
+}
+
+TEST(KikPiotrowski, PatchIsContinuousInTheRailWithinACoupledStep) {
+  // As the track's iterations do (cosim/vehicle_side.cpp): one search, then the rail moved in
+  // 2 nm steps over ±0.4 µm vertically and the forces re-evaluated at the moved points. The
+  // wheel load is smooth (its second difference ~1e-2 N, at a slope of 3e9 N/m) where the
+  // patch keeps the range sampled at the first evaluation; walking afresh each time (the
+  // connected part around the point) jumps by 140 N here. Tolerance 1 N: a hundred times the
+  // smooth function's second difference, a hundredth of the jump.
+  const FlatValleyState st = FlatTreadValley();
+  ASSERT_TRUE(st.geometry.ok());
+  ContactModelParameters p;
+  p.normal_model = NormalModel::kKikPiotrowski;
+  p.wheel_material = p.rail_material = {2.0992e11, 0.28};
+  p.creep_model = CreepModel::kPolach;
+  p.polach = {1.0, 1.0, 1.0, 0.0, true};
+  ContactSearchWorkspace ws;
+  ContactMemory memory;
+  WheelForces searched;
+  CalcWheelForces(st.geometry, p, Side::kRight, st.wheelset, st.rail, &ws, &memory, &searched);
+  ASSERT_EQ(searched.count, 2);
+  EXPECT_GT(searched.geometry.points[1].ridge_depth, 100.0 * searched.contacts[1].penetration);
+  const auto largest_second_difference = [&](bool walk_afresh) {
+    std::vector<double> fz;
+    for (int i = -200; i <= 200; ++i) {
+      RailState moved = st.rail;
+      moved.X_TR.translation().z() += 2e-9 * i;
+      WheelForces f;
+      f.geometry = searched.geometry;
+      if (walk_afresh)
+        for (ContactPoint& c : f.geometry.points) c.gap_samples_low = c.gap_samples_high = -1;
+      MoveContactsWithRail(st.rail.X_TR, moved.X_TR, &f.geometry);
+      ContactMemory m = memory;
+      CalcForcesAtContacts(st.geometry, p, Side::kRight, st.wheelset, moved, &m, &f);
+      fz.push_back(f.f_T.z());
+    }
+    double worst = 0.0;
+    for (size_t i = 1; i + 1 < fz.size(); ++i) worst = std::max(worst, std::abs(fz[i + 1] - 2.0 * fz[i] + fz[i - 1]));
+    return worst;
+  };
+  const double kept = largest_second_difference(false), afresh = largest_second_difference(true);
+  std::printf("largest second difference of Fz: kept range %.3g N, walked afresh %.3g N\n", kept, afresh);
+  EXPECT_LT(kept, 1.0 * test::TolScale());
+  EXPECT_GT(afresh, 50.0);  // the case does cross a saddle (else the test would prove nothing)
+}
+
 }  // namespace
 }  // namespace ferro::contact
