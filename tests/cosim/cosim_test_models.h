@@ -8,9 +8,12 @@
 #include <string>
 
 #include "common/diagnostics.h"
+#include "contact/creep.h"
+#include "contact/hertz.h"
 #include "contact/profile.h"
 #include "contact/standard_profiles.h"
 #include "cosim/cosimulation.h"
+#include "cosim/linear_stability.h"
 #include "multibody/mbs_system.h"
 #include "track/alignment.h"
 #include "track/irregularities.h"
@@ -119,6 +122,35 @@ inline CoupledModel FreeWheelsetModel(const contact::WheelsetTrackSetup& setup, 
   m.track_spec.geometry = track::MakeStraightTrackGeometry(length, 1.5, 0.0, 10.0);
   m.reference.emplace(m.track_spec.geometry, kRailAxisDepth);
   return m;
+}
+
+/* The hunting mode of FreeWheelsetModel's conical wheelset (mass m, yaw inertia 800 kg m², cones
+   of slope kConeSlope 0.75 m apart on kRailCrown crowns, steel 2.0992e11 Pa, ν 0.28, Kalker's
+   linear creep) at V from the linear free wheelset (cosim/linear_stability.h), with f11, f22 of
+   the cone-on-crown Hertz patch under half the weight, and the lateral gravitational stiffness
+   that model neglects: rolled by φ = λ y / b, the wheelset tilts both normals by φ, and the
+   normal forces N = W/2 at contact angles λ ± φ leave 2 N sin φ towards the centre, k_g = W λ / b
+   (the yaw one, 2 N λ² r0 = 17 N m/rad here from the contacts' lead and lag, moves σ by 0.3 % and
+   is left out). */
+inline LinearMode LinearConeWheelsetHunting(double mass, double speed) {
+  const contact::ElasticMaterial steel{2.0992e11, 0.28};
+  const double weight = 9.81 * mass, b = 0.75;
+  const contact::HertzEllipse e =
+      contact::CalcHertzEllipse(0.5 / kR0, 0.5 / kRailCrown, contact::EffectiveModulus(steel, steel));
+  double pa = 0.0, pb = 0.0;
+  e.SemiAxes(0.5 * weight, &pa, &pb);
+  const contact::KalkerCoefficients c = contact::CalcKalkerCoefficients(pa / pb, steel.poisson_ratio);
+  WheelsetParameters w;
+  w.mass = mass;
+  w.yaw_inertia = 800.0;
+  w.rolling_radius = kR0;
+  w.contact_half_distance = b;
+  w.conicity = kConeSlope;
+  w.f11 = steel.shear_modulus() * pa * pb * c.c11;
+  w.f22 = steel.shear_modulus() * pa * pb * c.c22;
+  LinearSystem sys = FreeWheelsetSystem(w);
+  sys.K(0, 0) += weight * kConeSlope / b;
+  return CalcHuntingMode(sys, speed);
 }
 
 /* Puts `m` on a level left-hand curve: `straight` m, a clothoid of `transition` m into an arc

@@ -77,9 +77,10 @@ TEST(FreeWheelset, ConicalWheelsetOnACurveTakesThePureRollingOffset) {
   std::printf(
       "  R = %.0f m: y0 = −r0 b/(λ_e R) = %.3f mm; run: mean y over the last 10 s %.3f mm (%+.2f %%), "
       "hunting analysis: curving offset removed %s, quasi-static at the end %.3f mm, verdict %s (sigma %.4g 1/s, end "
-      "amplitude %.3g mm)\n",
+      "amplitude %.3g mm; whole record sigma %.5g 1/s, f %.5g Hz)\n",
       R, 1e3 * y0, 1e3 * mean, 100.0 * (mean / y0 - 1.0), h.curving_offset_removed ? "yes" : "no",
-      1e3 * h.quasi_static_end, ToString(h.verdict), h.verdict_decay_rate, 1e3 * h.amplitude_end);
+      1e3 * h.quasi_static_end, ToString(h.verdict), h.verdict_decay_rate, 1e3 * h.amplitude_end, h.decay_rate,
+      h.frequency);
   // Measured: the run's mean 0.00 %, the analysis's quasi-static offset +0.03 % from y0 (with the
   // cone slope 0.05 instead of λ_e the formula is 3.1 % off: the roll of the wheelset on the
   // crowns steepens the gradient). Tolerance 1 %: the mean of a sustained (free-wheelset) hunting
@@ -87,13 +88,21 @@ TEST(FreeWheelset, ConicalWheelsetOnACurveTakesThePureRollingOffset) {
   EXPECT_NEAR(mean / y0, 1.0, 0.01 * ferro::test::TolScale());
   EXPECT_TRUE(h.curving_offset_removed);
   EXPECT_NEAR(h.quasi_static_end / y0, 1.0, 0.01 * ferro::test::TolScale());
-  // The free wheelset's kinematic oscillation about the offset is neutral: its decrement per
-  // period σ/f sits at the sustained/growing boundary ±sustained_decrement (measured −0.0197, and
-  // −0.0203 since the right-hand side's contact search no longer carries its warm start from one
-  // trial state to the next). What is checked is that the analysis does not take the curving
-  // offset itself for growth: the decrement stays near zero.
+  // The oscillation about the offset is the free wheelset's own, which grows slowly at every
+  // speed: its decrement per period σ/f against the linear free wheelset with the cones'
+  // gravitational stiffness (test::LinearConeWheelsetHunting; its frequency 0.3029 Hz is the
+  // run's 0.3032 Hz, so about the offset the oscillation sees the cones' slope 0.05): −0.0225
+  // per period, measured from the last part of the record −0.0203 (−10 %; the whole record,
+  // which begins with the clothoid's forced response, is not a free decay). Tolerance 20 %: the
+  // late window's fit on a 1.8 mm oscillation. Were the curving offset taken for growth, the
+  // decrement would be of order −1 (the offset is 6 times the oscillation).
   EXPECT_NE(h.verdict, HuntingVerdict::kNotAnalysed);
-  EXPECT_LT(std::abs(h.verdict_decay_rate / h.frequency), 2.0 * o.sustained_decrement * ferro::test::TolScale());
+  const LinearMode linear = test::LinearConeWheelsetHunting(1500.0, V);
+  std::printf("  linear free wheelset: decrement %.4g per period, %.4g Hz (run: %.4g, %.4g Hz)\n",
+              linear.decay_rate / linear.frequency, linear.frequency, h.verdict_decay_rate / h.frequency, h.frequency);
+  constexpr double kDecrementRelTol = 0.2;
+  EXPECT_NEAR((h.verdict_decay_rate / h.frequency) / (linear.decay_rate / linear.frequency), 1.0,
+              kDecrementRelTol * ferro::test::TolScale());
 }
 
 TEST(FreeWheelset, FollowsALongAlignmentWaveKinematically) {

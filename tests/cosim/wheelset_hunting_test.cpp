@@ -42,6 +42,16 @@ TEST(FreeWheelset, ConicalWheelsHuntAtKlingelsWavelength) {
   // (linear free wheelset, cosim/linear_stability.h); 1 % bounds it with the measurement error.
   constexpr double kKlingelRelTol = 0.01;
   EXPECT_NEAR(h.wavelength / klingel, 1.0, kKlingelRelTol * ferro::test::TolScale());
+  // The growth of the free wheelset (unstable at every speed) against the linear model with the
+  // gravitational stiffness of the cones on their crowns: σ −0.00682 1/s (−0.00747 without it),
+  // measured −0.00675 (1 %). Tolerance 4 %: over the 11 s analysed the amplitude grows by 7.7 %,
+  // so a 0.2 % error in the peak amplitudes moves σ by 2.6 %; the neglected spin creep and yaw
+  // gravitational stiffness (0.3 %). Without k_g the model is 11 % off.
+  const LinearMode linear = test::LinearConeWheelsetHunting(1500.0, V);
+  std::printf("  linear free wheelset with gravitational stiffness: decay rate %.5g 1/s, %.5g Hz (run: %.5g 1/s)\n",
+              linear.decay_rate, linear.frequency, h.decay_rate);
+  constexpr double kGrowthRelTol = 0.04;
+  EXPECT_NEAR(h.decay_rate / linear.decay_rate, 1.0, kGrowthRelTol * ferro::test::TolScale());
 }
 
 }  // namespace
