@@ -284,7 +284,12 @@ std::string RunResultWriter::Finish(const cosim::RunOutcome& outcome) {
   j["speed_kmh"] = 3.6 * parameters_.speed;
   j["skip_time"] = parameters_.skip_time;
   j["completed"] = outcome.completed;
-  if (!outcome.completed) j["failure"] = outcome.failure;
+  if (!outcome.completed) {
+    j["failure"] = outcome.failure;
+    // A model used outside its validity (cosim::ModelValidityError), not a numerical failure: the
+    // motion after it says nothing about the vehicle.
+    j["stopped_outside_validity"] = outcome.outside_validity;
+  }
   j["t_end"] = outcome.t_end;
   j["exchange_steps"] = outcome.steps;
   j["track_iterations_per_step"] =

@@ -208,6 +208,10 @@ TEST(RunCli, CriticalSpeedRefusesARunStoppedByALawOutsideItsValidity) {
       << r.output;
   EXPECT_NE(r.output.find("hint: use creep_model: polach"), std::string::npos) << r.output;
   EXPECT_EQ(r.output.find("critical speed hunting already"), std::string::npos) << r.output;
+  // The run's own summary says why it stopped, for a script that reads it.
+  const auto summary = nlohmann::json::parse(Read(out + "/rigid-100kmh/summary.json"));
+  EXPECT_FALSE(summary["completed"].get<bool>()) << summary.dump();
+  EXPECT_TRUE(summary["stopped_outside_validity"].get<bool>()) << summary.dump();
 }
 
 TEST(RunCli, BadRunInputIsReportedWithExitCode2) {
