@@ -41,6 +41,11 @@ SCENARIOS = [
     ("curve-r300.yaml", 50, 70, 14),
     ("curve-r300.yaml", 80, 70, 10),
 ]
+# On R = 300 m the leading outer wheels run in permanent contact on the flange root, where the
+# S1002 wheel conforms to the rail's gauge corner: Hertz's ellipse at one point jumps between the
+# root and the flank there and the wheel load chatters (5-217 kN within 2 ms, docs/validation.md
+# "What the chatter is"); those runs take the Kik-Piotrowski patch, which spans the conformal zone.
+CONFORMAL = {"curve-r300.yaml": ("contact.contact.normal_model=kik_piotrowski",)}
 # The measured-like records (data/irregularities/): their own irregularities, no spectrum variant.
 MEASURED = [("curve-r1000-measured.yaml", 100, 70, 10), ("curve-r1000-measured.yaml", 140, 70, 10)]
 VEHICLES = ["manchester-vehicle1", "alfa-pendular"]
@@ -51,9 +56,9 @@ QUICK = [("manchester-vehicle1", "curve-r300.yaml", 80, 70, 6.0, "db_high"),
          ("alfa-pendular", "curve-r1000.yaml", 140, 70, 5.0, "db_low")]
 # On the FE track (a 60 m travelling window, docs/cosim.md section 2a): the straight and every
 # curve at a design speed, both vehicles, each run as long as its rigid-track twin (minutes each).
-# On R = 300 m the leading wheels are in flange contact throughout, and the exchange step is
-# halved: at 1e-4 s the rail's torsion under the flange force makes the coupled iterations fail
-# to converge (both vehicles, after 4-5 s); at 5e-5 s both complete.
+# R = 300 m with the Kik-Piotrowski patch as on rigid track (with Hertz at 1e-4 s the leading
+# wheel's contact switched between one and two points from iterate to iterate and the coupled
+# iterations stopped converging after 4-5 s).
 FLEXIBLE = [(vehicle, track, speed, start, duration, spectrum, extra)
             for vehicle in VEHICLES
             for track, speed, start, duration, spectrum, extra in [
@@ -62,7 +67,7 @@ FLEXIBLE = [(vehicle, track, speed, start, duration, spectrum, extra)
                 ("curve-r1200.yaml", 160, 70, 10, "db_low", ()),
                 ("curve-r1000.yaml", 140, 70, 10, "db_low", ()),
                 ("curve-r600.yaml", 120, 70, 10, "db_low", ()),
-                ("curve-r300.yaml", 80, 70, 10, "db_low", ("run.time_step=5.0e-5",))]]
+                ("curve-r300.yaml", 80, 70, 10, "db_low", CONFORMAL["curve-r300.yaml"])]]
 
 
 def run_one(ferro, out, vehicle, track, speed, start, duration, spectrum, flexibility="rigid", extra=()):
@@ -203,7 +208,7 @@ def main():
         for v in variants:
             jobs.append((*base[:5], base[5], "rigid", v))
     elif a.subset == "quick":
-        jobs = [(*q, "rigid", ()) for q in QUICK]
+        jobs = [(*q, "rigid", CONFORMAL.get(q[1], ())) for q in QUICK]
     elif a.subset == "flexible":
         a.flexible = True
     else:
@@ -212,7 +217,7 @@ def main():
                 if a.tracks and track not in a.tracks:
                     continue
                 for spec in a.spectra:
-                    jobs.append((veh, track, speed, start, duration, spec, "rigid", ()))
+                    jobs.append((veh, track, speed, start, duration, spec, "rigid", CONFORMAL.get(track, ())))
             for track, speed, start, duration in MEASURED:
                 if not a.tracks or track in a.tracks:
                     jobs.append((veh, track, speed, start, duration, "measured", "rigid", ()))

@@ -7,7 +7,8 @@
 # Sample runs:
 #   ferro run examples/realistic-track/alfa-pendular.yaml --out out/rt-alfa-pendular
 #   ferro run examples/realistic-track/alfa-pendular.yaml --out out/rt-r300 --set track.model=curve-r300.yaml \
-#       --set run.speed_kmh=80 --set run.start_s=70 --set run.duration=14
+#       --set run.speed_kmh=80 --set run.start_s=70 --set run.duration=14 \
+#       --set contact.contact.normal_model=kik_piotrowski    # flange-root contact: the non-Hertzian patch
 #   ferro run examples/realistic-track/alfa-pendular.yaml --out out/rt-flex --track flexible --set run.duration=2
 name: alfa-pendular-realistic-track
 description: >-

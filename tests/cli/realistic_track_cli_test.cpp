@@ -2,15 +2,17 @@
 // quick subset of the scenario matrix (Manchester vehicle 1 on the R = 300 m curve with ERRI high
 // irregularities at 80 km/h, the Alfa Pendular car on R = 1000 m with ERRI low at 140 km/h; from
 // the straight through the clothoid into the arc, rigid track with its rail bodies) completes, and
-// every force stays physically possible. Before the rail bodies, the C² irregularities, the
+// every force stays physically possible, and no wheel's contact chatters. Before the rail bodies, the C² irregularities, the
 // zone-sized conformal contact and a saturating creep law, runs like these stopped with
 // CV_TOO_MUCH_WORK or reported Q of −6.9 MN and ΣY of 3.1 MN.
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -44,10 +46,26 @@ TEST(RealisticTrack, QuickScenarioMatrixCompletesWithPhysicallyPossibleForces) {
   ASSERT_TRUE(csv.good());
   std::string header, line;
   std::getline(csv, header);
+  const auto fields = [](const std::string& text) {
+    std::vector<std::string> split;
+    std::stringstream in(text);
+    for (std::string f; std::getline(in, f, ',');) split.push_back(f);
+    return split;
+  };
+  const std::vector<std::string> columns = fields(header);
+  const auto chatter = std::find(columns.begin(), columns.end(), "chatter_wheels");
+  ASSERT_NE(chatter, columns.end()) << header;
   int rows = 0;
   while (std::getline(csv, line)) {
     ++rows;
     EXPECT_NE(line.find(",True,"), std::string::npos) << "not completed: " << line;
+    // No wheel load changes faster than rolling makes (docs/assessment.md §7.2). On R 300 m the
+    // leading wheels run on the flange root; with Hertz's point contact there three wheels
+    // chattered (up to 1 244 Q0/s, Q 3.8 Q0, ΣY 100 kN); the Kik–Piotrowski patch the matrix
+    // takes on that curve keeps them at 132 Q0/s.
+    const std::vector<std::string> v = fields(line);
+    ASSERT_LT(static_cast<size_t>(chatter - columns.begin()), v.size()) << line;
+    EXPECT_EQ(v[static_cast<size_t>(chatter - columns.begin())], "0") << "chattering wheels: " << line;
   }
   EXPECT_EQ(rows, 2);
   fs::remove_all(out);
