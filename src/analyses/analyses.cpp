@@ -483,8 +483,8 @@ cosim::RunOutcome RunStudyRun(const LoadedRun& run, const cosim::RunParameters& 
   bool stopped = false;
   const cosim::RunOutcome outcome = RunOnTrack(run, p, track, dir, false, program, &observers, &summary, &stopped);
   if (stopped) throw StudyStopped(fmt::format("{} (the run {})", outcome.failure, which));
-  // A run stopped by a model outside its validity is no verdict on the vehicle: counting it as
-  // unstable would report a critical speed that the model, not the vehicle, set.
+  // A run stopped by a model outside its validity is no verdict on the vehicle (the judgement,
+  // cosim::AssessCriticalSpeedRun, refuses it too); refused here first, as bad input of this file.
   if (outcome.outside_validity)
     throw InputError(
         fmt::format("{}: error: the run {} stopped with a model outside its validity, so it says nothing "

@@ -201,6 +201,13 @@ std::vector<HuntingMetrics> AnalyseRecordedHunting(const WheelsetLateralRecorder
 
 CriticalSpeedRun AssessCriticalSpeedRun(const RunParameters& parameters, const RunOutcome& outcome,
                                         std::span<const HuntingMetrics> hunting, const CriticalSpeedSpec& spec) {
+  // A run stopped by a model outside its validity is no verdict on the vehicle: counting it as
+  // unstable would report a critical speed that the model, not the vehicle, set.
+  if (outcome.outside_validity)
+    throw ModelValidityError(
+        fmt::format("the run at {:.1f} km/h stopped with a model outside its validity, so it "
+                    "says nothing about hunting: {}",
+                    3.6 * parameters.speed, outcome.failure));
   CriticalSpeedRun r;
   r.speed = parameters.speed;
   r.duration = parameters.duration;

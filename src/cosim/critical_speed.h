@@ -121,6 +121,7 @@ std::vector<HuntingMetrics> AnalyseRecordedHunting(const WheelsetLateralRecorder
 /// Judges a run (file comment): `hunting` per wheelset, front to back; `spec.lateral_offset` sets
 /// the amplitude below which a wheelset counts as settled. Non-finite rates and amplitudes count
 /// as absent.
+/// @throws ModelValidityError for a run that a model outside its validity stopped (no verdict).
 CriticalSpeedRun AssessCriticalSpeedRun(const RunParameters& parameters, const RunOutcome& outcome,
                                         std::span<const HuntingMetrics> hunting, const CriticalSpeedSpec& spec);
 

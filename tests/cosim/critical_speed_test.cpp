@@ -244,6 +244,11 @@ TEST(CriticalSpeedAssessment, JudgesARunFromItsWheelsetsHunting) {
   const CriticalSpeedRun stopped = AssessCriticalSpeedRun(p, Completed(false), decaying, spec);
   EXPECT_FALSE(stopped.stable);
   EXPECT_EQ(stopped.failure, "t = 0.4 s: derailed");
+  // A run stopped by a model outside its validity is no verdict at all (a library caller of
+  // FindCriticalSpeed read it as hunting): the judgement refuses it.
+  RunOutcome invalid = Completed(false);
+  invalid.outside_validity = true;
+  EXPECT_THROW(AssessCriticalSpeedRun(p, invalid, decaying, spec), ModelValidityError);
 
   // Sustained or growing, but settled below a tenth of the offset: stable; at a tenth: not.
   EXPECT_TRUE(
