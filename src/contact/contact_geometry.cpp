@@ -100,9 +100,7 @@ inline double LookUpEnvelope(const Envelope& env, double inv_dy, double y, doubl
 /* Fills a ContactPoint from a converged pair. */
 void FillPoint(const Surfaces& S, const Eigen::Isometry3d& X_TR, const PairEval& e, double s_w, double s_r,
                ContactPoint* c) {
-  // A new search: no patch sampled here yet (ContactPoint::gap_samples_*).
-  c->gap_samples_low = c->gap_samples_high = -1;
-  c->gap_coarsening = 0;
+  c->gap_sampling = {};  // a new search: no patch sampled here yet
   c->s_w = s_w;
   c->s_r = s_r;
   c->y_wheel = e.wq.y;

@@ -67,6 +67,13 @@ struct WheelsetPose {
   double pitch{0.0};  ///< rad, about Sy (no effect on a surface of revolution)
 };
 
+/// How the non-Hertzian patch's gap was sampled around a contact point (kik_piotrowski.h): the
+/// samples below and above it along the wheel profile and the coarsening of their step (×4 each).
+struct GapSampling {
+  int low{-1}, high{-1}, coarsening{0};  ///< −1: not sampled yet
+  bool sampled() const { return low >= 0 && high >= 0; }
+};
+
 /// A contact point between one wheel and its rail.
 struct ContactPoint {
   double s_w{0.0}, s_r{0.0};         ///< profile parameters (chord length), m
@@ -90,11 +97,10 @@ struct ContactPoint {
   /// The scan step there, m: the zone's edges are known to within it (hertz.h adds a quarter of
   /// it to u0, so that a zone the scan hardly resolves can only make the contact softer).
   double zone_resolution{0.0};
-  /// How the non-Hertzian patch's gap was sampled around this point (kik_piotrowski.h): the
-  /// samples below and above it along the wheel profile and the coarsening of their step; −1
-  /// until a patch is first evaluated after the search, which records them. Kept, the later
-  /// evaluations of one coupled step sample the same range (a smooth function of the rail).
-  int gap_samples_low{-1}, gap_samples_high{-1}, gap_coarsening{0};
+  /// How the non-Hertzian patch's gap was sampled here: not yet until a patch is first
+  /// evaluated after the search, which records it. Kept, the later evaluations of one coupled
+  /// step sample the same range (a smooth function of the rail).
+  GapSampling gap_sampling{};
   double contact_angle{0.0};                                          ///< γ, rad
   double rolling_radius{0.0};                                         ///< ρ, m
   double kappa_wx{0.0}, kappa_wy{0.0}, kappa_rx{0.0}, kappa_ry{0.0};  ///< convex positive, 1/m

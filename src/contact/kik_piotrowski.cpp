@@ -181,8 +181,8 @@ void CalcLateralGap(const WheelsetTrackGeometry& g, Side side, const Eigen::Isom
   double half_width = B > 1.0 ? std::sqrt(reach / B) : std::sqrt(reach);
   if (c.zone_half_width > 0.0) half_width = std::min(half_width, std::max(c.zone_half_width, 0.2e-3));
   double step = std::clamp(half_width / 24.0, 2e-6, 0.25e-3);
-  const bool kept = c.gap_samples_low >= 0 && c.gap_samples_high >= 0;
-  int coarsening = kept ? c.gap_coarsening : 0;
+  const bool kept = c.gap_sampling.sampled();
+  int coarsening = kept ? c.gap_sampling.coarsening : 0;
   for (int i = 0; i < coarsening; ++i) step *= 4.0;
   // Orientation of η along s_w (so that the samples can be stored by increasing η).
   double s_probe = c.s_r;
@@ -192,8 +192,8 @@ void CalcLateralGap(const WheelsetTrackGeometry& g, Side side, const Eigen::Isom
   int n_minus = 0, n_plus = 0;
   bool truncated = false;
   // The kept range: s_w below the point is η below it when eta_sign > 0.
-  const int fixed_minus = kept ? (eta_sign > 0.0 ? c.gap_samples_low : c.gap_samples_high) : -1;
-  const int fixed_plus = kept ? (eta_sign > 0.0 ? c.gap_samples_high : c.gap_samples_low) : -1;
+  const int fixed_minus = kept ? (eta_sign > 0.0 ? c.gap_sampling.low : c.gap_sampling.high) : -1;
+  const int fixed_plus = kept ? (eta_sign > 0.0 ? c.gap_sampling.high : c.gap_sampling.low) : -1;
   for (int attempt = 0; attempt < 2; ++attempt) {
     bool cut_minus = false, cut_plus = false;
     n_minus = Walk(x, c, centre.gap, eta_sign, -1, step, reach, fixed_minus, &minus, &cut_minus);
@@ -214,9 +214,7 @@ void CalcLateralGap(const WheelsetTrackGeometry& g, Side side, const Eigen::Isom
   for (int i = 0; i < n_high; ++i) Store(high[i], k++, out);
   out->count = k;
   out->truncated = truncated;
-  out->walked_low = n_low;
-  out->walked_high = n_high;
-  out->coarsening = coarsening;
+  out->walk = {n_low, n_high, coarsening};
 }
 
 void CalcKikPiotrowskiPatch(const LateralGap& gap, double delta, double E_star, const KikPiotrowskiParameters& p,

@@ -26,7 +26,7 @@
 /// search gets its own patch over its whole virtual region, not cut at a ridge towards another
 /// point of the same valley (the two split the valley's depth, wheel_rail_contact.cpp).
 /// The sampled range is walked from the point until h < 0; a later evaluation at a point carrying
-/// an earlier walk's counts (ContactPoint::gap_samples_*) takes that range, and the patch spans
+/// an earlier walk's counts (ContactPoint::gap_sampling) takes that range, and the patch spans
 /// every part of it where h > 0, so that it is continuous in the rail's position within a
 /// coupled step (docs/contact.md §3a).
 /// Failure modes: a patch wider than the sampled range is truncated and flagged `truncated`.
@@ -63,9 +63,7 @@ struct LateralGap {
   std::array<double, kMaxGapSamples> s_wheel{}, s_rail{};        ///< profile parameters, m
   std::array<double, kMaxGapSamples> radius{};                   ///< wheel rolling radius ρ, m
   bool truncated{false};  ///< the sampling ended (profile end, sample limit) inside the zone
-  /// The walk that made the samples: samples below and above the centre along the wheel
-  /// profile, and the coarsening of the step (×4 each), for ContactPoint::gap_samples_*.
-  int walked_low{0}, walked_high{0}, coarsening{0};
+  GapSampling walk{};     ///< the walk that made the samples (for ContactPoint::gap_sampling)
 };
 
 /// The non-elliptic patch of one contact.
@@ -88,7 +86,7 @@ struct KikPiotrowskiPatch {
 /// pose X_TR (the rail surface is found under each wheel sample by Newton along Cy). The walk
 /// along the wheel profile goes out from the point until the separation above g(0) exceeds
 /// `reach` (m, > 0), the profile ends or the sample limit is reached (`truncated`); where `c`
-/// carries the counts of an earlier walk (ContactPoint::gap_samples_*), it takes exactly those.
+/// carries an earlier walk (ContactPoint::gap_sampling), it takes exactly that range.
 void CalcLateralGap(const WheelsetTrackGeometry& g, Side side, const Eigen::Isometry3d& X_TS,
                     const Eigen::Isometry3d& X_TR, const ContactPoint& c, double reach, LateralGap* out);
 

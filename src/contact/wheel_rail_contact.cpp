@@ -64,12 +64,8 @@ void CalcForcesAtContacts(const WheelsetTrackGeometry& g, const ContactModelPara
       LateralGap gap;
       CalcLateralGap(g, side, ws_state.X_TS, rail.X_TR, c, p.kik_piotrowski.epsilon * cf.penetration, &gap);
       // The first evaluation after the search fixes the sampled range for the later ones.
-      ContactPoint& searched = out->geometry.points[k];
-      if (searched.gap_samples_low < 0) {
-        searched.gap_samples_low = gap.walked_low;
-        searched.gap_samples_high = gap.walked_high;
-        searched.gap_coarsening = gap.coarsening;
-      }
+      GapSampling& kept = out->geometry.points[k].gap_sampling;
+      if (!kept.sampled()) kept = gap.walk;
       CalcKikPiotrowskiPatch(gap, cf.penetration, E_star, p.kik_piotrowski, &patch);
       MoveToPressureCentre(g, side, gap, patch, &c);
       cf.pressure_centre = patch.pressure_centre;

@@ -440,7 +440,7 @@ TEST(KikPiotrowski, PatchIsContinuousInTheRailWithinACoupledStep) {
       WheelForces f;
       f.geometry = searched.geometry;
       if (walk_afresh)
-        for (ContactPoint& c : f.geometry.points) c.gap_samples_low = c.gap_samples_high = -1;
+        for (ContactPoint& c : f.geometry.points) c.gap_sampling = {};
       MoveContactsWithRail(st.rail.X_TR, moved.X_TR, &f.geometry);
       ContactMemory m = memory;
       CalcForcesAtContacts(st.geometry, p, Side::kRight, st.wheelset, moved, &m, &f);

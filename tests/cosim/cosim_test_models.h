@@ -124,6 +124,24 @@ inline CoupledModel FreeWheelsetModel(const contact::WheelsetTrackSetup& setup, 
   return m;
 }
 
+/* Kalker's linear creep coefficients of a cone (transverse curvature 0, rolling radius kR0) on a
+   kRailCrown crown under `load` N: the Hertz patch's semi-axes a (rolling), b (lateral), m, and
+   f11 = G a b C11, f22 = G a b C22 per wheel, N. */
+struct ConeOnCrownCreep {
+  double a{0.0}, b{0.0}, f11{0.0}, f22{0.0};
+};
+inline ConeOnCrownCreep CalcConeOnCrownCreep(const contact::ElasticMaterial& steel, double load) {
+  const contact::HertzEllipse e =
+      contact::CalcHertzEllipse(0.5 / kR0, 0.5 / kRailCrown, contact::EffectiveModulus(steel, steel));
+  ConeOnCrownCreep out;
+  e.SemiAxes(load, &out.a, &out.b);
+  const contact::KalkerCoefficients c = contact::CalcKalkerCoefficients(out.a / out.b, steel.poisson_ratio);
+  const double Gab = steel.shear_modulus() * out.a * out.b;
+  out.f11 = Gab * c.c11;
+  out.f22 = Gab * c.c22;
+  return out;
+}
+
 /* The hunting mode of FreeWheelsetModel's conical wheelset (mass m, yaw inertia 800 kg m², cones
    of slope kConeSlope 0.75 m apart on kRailCrown crowns, steel 2.0992e11 Pa, ν 0.28, Kalker's
    linear creep) at V from the linear free wheelset (cosim/linear_stability.h), with f11, f22 of
@@ -133,21 +151,16 @@ inline CoupledModel FreeWheelsetModel(const contact::WheelsetTrackSetup& setup, 
    (the yaw one, 2 N λ² r0 = 17 N m/rad here from the contacts' lead and lag, moves σ by 0.3 % and
    is left out). */
 inline LinearMode LinearConeWheelsetHunting(double mass, double speed) {
-  const contact::ElasticMaterial steel{2.0992e11, 0.28};
   const double weight = 9.81 * mass, b = 0.75;
-  const contact::HertzEllipse e =
-      contact::CalcHertzEllipse(0.5 / kR0, 0.5 / kRailCrown, contact::EffectiveModulus(steel, steel));
-  double pa = 0.0, pb = 0.0;
-  e.SemiAxes(0.5 * weight, &pa, &pb);
-  const contact::KalkerCoefficients c = contact::CalcKalkerCoefficients(pa / pb, steel.poisson_ratio);
+  const ConeOnCrownCreep creep = CalcConeOnCrownCreep({2.0992e11, 0.28}, 0.5 * weight);
   WheelsetParameters w;
   w.mass = mass;
   w.yaw_inertia = 800.0;
   w.rolling_radius = kR0;
   w.contact_half_distance = b;
   w.conicity = kConeSlope;
-  w.f11 = steel.shear_modulus() * pa * pb * c.c11;
-  w.f22 = steel.shear_modulus() * pa * pb * c.c22;
+  w.f11 = creep.f11;
+  w.f22 = creep.f22;
   LinearSystem sys = FreeWheelsetSystem(w);
   sys.K(0, 0) += weight * kConeSlope / b;
   return CalcHuntingMode(sys, speed);

@@ -32,8 +32,6 @@
 
 #include "../common/tolerance.h"
 #include "../cosim/cosim_test_models.h"
-#include "contact/creep.h"
-#include "contact/hertz.h"
 #include "io/mbs_model_file.h"
 
 namespace ferro::cosim {
@@ -172,14 +170,8 @@ TEST(BogieCurving, SteadyCurvingOnALargeRadiusFollowsTheLinearSolution) {
   // f11, f22: Hertz patch of a cone (transverse curvature 0, rolling radius r0) on a crown of
   // radius 5 mm under the mean static wheel load of the run, Kalker's coefficients.
   const double Q0 = MeanAfter(rec.t, rec.q1, 0.0);
-  const contact::ElasticMaterial steel = m.contact_parameters.wheel_material;
-  const contact::HertzEllipse e =
-      contact::CalcHertzEllipse(0.5 / r0, 0.5 / test::kRailCrown, contact::EffectiveModulus(steel, steel));
-  double pa = 0.0, pb = 0.0;
-  e.SemiAxes(Q0, &pa, &pb);
-  const contact::KalkerCoefficients c = contact::CalcKalkerCoefficients(pa / pb, steel.poisson_ratio);
-  const double Gab = steel.shear_modulus() * pa * pb;
-  const double f11 = Gab * c.c11, f22 = Gab * c.c22;
+  const test::ConeOnCrownCreep creep = test::CalcConeOnCrownCreep(m.contact_parameters.wheel_material, Q0);
+  const double pa = creep.a, pb = creep.b, f11 = creep.f11, f22 = creep.f22;
   const auto mass = [&](const char* body) {
     return m.vehicle.bodies[static_cast<size_t>(m.vehicle.BodyByName(body))].mass;
   };
